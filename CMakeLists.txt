@@ -9,11 +9,22 @@ endif()
 option(QUAKERAIL_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(QUAKERAIL_BUILD_BENCHMARKS "Build the Google Benchmark suite" ON)
 option(QUAKERAIL_WARNINGS_AS_ERRORS "Treat compiler warnings as errors (on in CI)" OFF)
+option(QUAKERAIL_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (needs clang)" OFF)
+# Sanitizers for every project target, e.g. "address,undefined" (scripts/ci_sanitize.sh, build-asan).
+set(QUAKERAIL_SANITIZE "" CACHE STRING "Comma-separated -fsanitize= list for all targets (empty: none)")
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+if(QUAKERAIL_SANITIZE)
+  # Applied globally so tests, the program and the libraries are all instrumented; UBSan findings
+  # abort instead of printing and going on (a finding fails the test).
+  add_compile_options(-fsanitize=${QUAKERAIL_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${QUAKERAIL_SANITIZE})
+  message(STATUS "quakerail: sanitizers ${QUAKERAIL_SANITIZE}")
+endif()
 # The program lands at build/quakerail.
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
@@ -53,4 +64,11 @@ endif()
 if(QUAKERAIL_BUILD_BENCHMARKS)
   find_package(benchmark 1.7 REQUIRED)
   add_subdirectory(benchmarks)
+endif()
+
+if(QUAKERAIL_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "QUAKERAIL_BUILD_FUZZERS needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_subdirectory(fuzz)
 endif()

@@ -345,13 +345,25 @@ bool segments_cross(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) 
          d4 != 0;
 }
 
+// Largest |coordinate| of a profile point after unit conversion [m]. Wheel and rail profiles span
+// a few hundred mm; a point metres away is a unit or shift mistake, and a huge one would make the
+// chord-length parameter of the smooth curve lose the short segments to rounding.
+constexpr double kMaxCoordinate_m = 2.0;
+
 ProfilePoints finalize(RawPoints raw, const std::string& file, ProfileKind kind,
                        const ProfileReadOptions& opt, double min_distance) {
   ProfilePoints out;
   out.file = file;
-  // Drop near-duplicates.
+  for (std::size_t i = 0; i < raw.p.size(); ++i)
+    if (!(std::abs(raw.p[i].x()) <= kMaxCoordinate_m && std::abs(raw.p[i].y()) <= kMaxCoordinate_m))
+      fail(file, raw.line[i], 0, "",
+           "profile point (" + mm(raw.p[i].x()) + ", " + mm(raw.p[i].y()) + ") mm is outside +-" +
+               mm(kMaxCoordinate_m) + " mm (after the unit and any SIMPACK shift/rotation); check the "
+               "unit (two-column files are in mm) and the shift");
+  // Drop near-duplicates (exact duplicates too, whatever min_distance).
   for (std::size_t i = 0; i < raw.p.size(); ++i) {
-    if (!out.points.empty() && (raw.p[i] - out.points.back()).norm() < min_distance) continue;
+    const double d = out.points.empty() ? 1.0 : (raw.p[i] - out.points.back()).norm();
+    if (!out.points.empty() && (d < min_distance || d == 0.0)) continue;
     out.points.push_back(raw.p[i]);
     out.lines.push_back(raw.line[i]);
   }

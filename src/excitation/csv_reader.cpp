@@ -109,9 +109,11 @@ GroundMotionRecord parse_csv_record(std::string_view text, const std::string& so
   int last_line = 0;
   for (const TextLine& line : detail::split_lines(text)) {
     last_line = line.number;
-    const std::size_t first = line.text.find_first_not_of(" \t");
+    // Blank: every character a separator (also '\r', '\f', '\v', which split_fields drops).
+    const std::size_t first = line.text.find_first_not_of(" \t\r\f\v");
     if (first == std::string_view::npos || line.text[first] == '#') continue;
     split_fields(line.text, fields);
+    if (fields.empty()) continue;
 
     // Header line: names the columns, may name the acceleration unit, which must agree.
     double probe = 0.0;

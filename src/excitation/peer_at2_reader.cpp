@@ -176,7 +176,9 @@ GroundMotionRecord parse_peer_at2(std::string_view text, const std::string& sour
   record.source = source;
   record.t_begin = 0.0;
   record.dt = header.dt;
-  record.acceleration.reserve(npts);
+  // NPTS comes from the file: reserve no more than the text can hold (a value takes at least two
+  // bytes, a digit and a separator), so a header that claims 1e9 points allocates nothing big.
+  record.acceleration.reserve(std::min(npts, text.size() / 2 + 1));
   std::vector<Token> tokens;
   int last_data_line = kHeaderLines;
   for (std::size_t k = kHeaderLines; k < lines.size(); ++k) {

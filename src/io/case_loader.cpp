@@ -158,6 +158,7 @@ solve::SolverOptions read_solver(const View& sv) {
   o.dirk_table = sv.string("dirk_table");
   o.erk_table = sv.string("erk_table");
   o.jacobian_max_age_steps = sv.integer("jacobian_max_age_steps");
+  o.deduce_implicit_rhs = sv.boolean("deduce_implicit_rhs");
   o.cd_step_s = sv.number("cd_step_s");
   o.cd_safety = sv.number("cd_safety");
   return o;
@@ -230,9 +231,13 @@ bool build_railway(const View& root, const std::string& case_dir, Case& c, Check
     return true;
   }
   if (!setup->touches_at_rest) {
-    chk.add(root.map("track").issue("gauge_m", "the centred wheelset does not touch both rails at rest (gauge " +
-                                                   std::to_string(track.gauge_m) + " m, back-to-back " +
-                                                   std::to_string(cp.flange_back_m) + " m): check track.gauge_m and contact.flange_back_mm"));
+    // Reported at the key(s) the case sets (gauge, back-to-back); at track.gauge_m if neither is set.
+    const std::string why = "the centred wheelset does not touch both rails at rest (gauge " +
+                            std::to_string(track.gauge_m) + " m, back-to-back " +
+                            std::to_string(cp.flange_back_m) + " m): check track.gauge_m and contact.flange_back_mm";
+    const View tv = root.map("track");
+    if (tv.has("gauge_m") || !cv.has("flange_back_mm")) chk.add(tv.issue("gauge_m", why));
+    if (cv.has("flange_back_mm")) chk.add(cv.issue("flange_back_mm", why));
     return true;
   }
 

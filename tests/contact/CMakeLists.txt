@@ -2,6 +2,7 @@
 quakerail_add_test(contact_tests
   SOURCES
     profile_test.cpp
+    profile_fuzz_regression_test.cpp
     rigid_geometry_test.cpp
     conicity_test.cpp
     wheel_contact_test.cpp

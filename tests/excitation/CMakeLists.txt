@@ -6,6 +6,7 @@ quakerail_add_test(excitation_tests
     peer_at2_reader_test.cpp
     csv_reader_test.cpp
     bad_files_test.cpp
+    fuzz_regression_test.cpp
     motion_table_test.cpp
     record_processing_test.cpp
     ground_motion3_test.cpp

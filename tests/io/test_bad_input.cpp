@@ -68,6 +68,11 @@ TEST(BadInput, NotPositiveDefiniteInertia) {
   expect_parts(e, {"bad.yaml:10:", "bodies[1].inertia_kgm2", "not physical", "must be > 0"});
 }
 
+TEST(BadInput, NegativeInertia) {
+  const std::string e = error_of(replace(kGeneric, "inertia_kgm2: [1, 1, 1]", "inertia_kgm2: [1, -2, 1]"));
+  expect_parts(e, {"bad.yaml:10:", "bodies[1].inertia_kgm2[1]", "> 0 kg*m^2", "got -2"});
+}
+
 TEST(BadInput, NegativeSpringStiffness) {
   const std::string e =
       error_of(replace(kGeneric, "stiffness_N_per_m: [1, 1, 1]", "stiffness_N_per_m: [1, -5, 1]"));
@@ -164,6 +169,31 @@ TEST(BadInput, SineFrequencyNegative) {
 TEST(BadInput, SineFrequencyTooHigh) {
   const std::string e = error_of(railway("excitation:\n  sine: {frequency_hz: 1000, amplitude_mm: 10}\n"));
   expect_parts(e, {"bad.yaml:7:", "excitation.sine.frequency_hz", "<= 100 Hz", "got 1000"});
+}
+
+TEST(BadInput, SineAmplitudeTooLarge) {
+  const std::string e = error_of(railway("excitation:\n  sine: {frequency_hz: 1, amplitude_mm: 20000}\n"));
+  expect_parts(e, {"bad.yaml:7:41", "excitation.sine.amplitude_mm", ">= -10000 and <= 10000 mm", "got 20000"});
+}
+
+TEST(BadInput, SineAmplitudeNotANumber) {
+  const std::string e = error_of(railway("excitation:\n  sine: {frequency_hz: 1, amplitude_mm: .nan}\n"));
+  expect_parts(e, {"bad.yaml:7:41", "excitation.sine.amplitude_mm", "expected a finite number", "mm", "got .nan"});
+}
+
+TEST(BadInput, WheelsDoNotTouchTheRailsAtRest) {
+  // Gauge 1.7 m with a 1.36 m back-to-back distance: the centred wheels miss the rail heads.
+  const std::string e = error_of(railway("track:\n  gauge_m: 1.7\n"));
+  expect_parts(e, {"bad.yaml:7:12", "track.gauge_m", "does not touch both rails at rest", "gauge 1.700000 m",
+                   "back-to-back 1.360000 m"});
+}
+
+TEST(BadInput, WheelsDoNotTouchTheRailsAtRestNamesTheKeySet) {
+  // Only the back-to-back distance is set: the message points at it, not at the default gauge.
+  const std::string e = error_of(railway("contact:\n  flange_back_mm: 1000\n"));
+  expect_parts(e, {"bad.yaml:7:19", "contact.flange_back_mm", "does not touch both rails at rest",
+                   "back-to-back 1.000000 m"});
+  EXPECT_EQ(e.find("track.gauge_m:"), std::string::npos) << e;
 }
 
 TEST(BadInput, MisspelledVehicleKey) {
