@@ -1,12 +1,14 @@
 # Derailment-limit diagram of the single car (seed paper Fig. 9): five periods of a lateral sine,
-# 0.3-3.0 Hz in 0.1 Hz steps, amplitude raised in 5 mm steps until derailment; both criteria
-# (relative lateral wheel/rail displacement +-70 mm; wheel fallen off the rail) are recorded in
-# every run, and the limit below is for the 70 mm criterion. Duration: 5 periods + 5 s.
-# Cost: each run is a full single-car simulation (benchmarks/README.md gives the wall time per
-# simulated second); use -j N or MPI (docs/studies.md).
+# 0.3-3.0 Hz in 0.1 Hz steps, amplitude limit to 5 mm by bisection; duration 5 periods + 5 s.
+# Both criteria of the paper, each as its own "excitation case" of the same base case:
+#   lateral_70mm    relative lateral wheel/rail displacement reaches +-70 mm (the paper's criterion)
+#   wheel_fall_off  a wheel 50 mm below its rail (the lateral criterion switched off), i.e. the
+#                   wheel has left the rail
+# Every run ends at its first counted criterion (stop_at_derailment), which saves the
+# post-derailment part of the run. Results, figures and wall time: docs/results.md.
 study:
   name: fig09_single_car
-  description: single-car derailment limit, 0.3-3.0 Hz, 5 mm steps (seed paper Fig. 9)
+  description: single-car derailment limit, 0.3-3.0 Hz, 5 mm resolution, both criteria (seed paper Fig. 9)
 base_case: ../single_car_sine_0p5Hz_520mm.yaml
 frequencies_hz: {from: 0.3, step: 0.1, to: 3.0}
 amplitude:
@@ -15,9 +17,11 @@ amplitude:
   resolution_mm: 5
   method: bisection
 excitation_cases:
-  single_car: []
+  lateral_70mm: []
+  wheel_fall_off: ["derailment.lateral_limit_mm=1000000"]
 duration:
   periods: 5
   free_s: 5
-criteria: [lateral_70mm]
-stop_at_derailment: false
+criteria: [any]
+stop_at_derailment: true
+stop_at_derailment_key: derailment.stop_at_first

@@ -28,11 +28,24 @@ void run_compare(const CompareArgs& a) {
   const io::Case c = io::load_case(a.case_file, a.sets);
   compare::CompareOptions opt;
   opt.levels = a.levels;
-  opt.schemes.clear();
+  // Each variant runs on the case loaded with its own solver overrides (after the --set ones).
+  std::vector<compare::Variant> variants;
+  std::vector<std::unique_ptr<io::Case>> loaded;
+  std::vector<const io::Case*> cases;
   std::stringstream list(a.schemes);
-  for (std::string s; std::getline(list, s, ',');) opt.schemes.push_back(solve::scheme_from_name(s));
+  for (std::string s; std::getline(list, s, ',');) {
+    variants.push_back(compare::parse_variant(s));
+    if (variants.back().solver_sets.empty()) {
+      cases.push_back(&c);
+      continue;
+    }
+    std::vector<std::string> sets = a.sets;
+    sets.insert(sets.end(), variants.back().solver_sets.begin(), variants.back().solver_sets.end());
+    loaded.push_back(std::make_unique<io::Case>(io::load_case(a.case_file, sets)));
+    cases.push_back(loaded.back().get());
+  }
   std::filesystem::create_directories(a.out_dir);
-  const auto rows = compare::run_comparison(c, opt);
+  const auto rows = compare::run_comparison(c, variants, cases, opt);
   const std::string csv = a.out_dir + "/work_precision.csv";
   compare::write_work_precision_csv(csv, rows);
   for (const auto& r : rows)
@@ -52,7 +65,9 @@ void add_compare_command(CLI::App& app) {
   auto a = std::make_shared<CompareArgs>();
   cmd->add_option("case", a->case_file, "case file (YAML)")->required();
   cmd->add_option("-o,--out", a->out_dir, "output directory")->required();
-  cmd->add_option("--schemes", a->schemes, "comma-separated list of imex, erk, cd, dirk");
+  cmd->add_option("--schemes", a->schemes,
+                  "comma-separated list of imex, erk, cd, dirk; each may carry solver-block overrides, "
+                  "e.g. imex:imex_table=ARK548L2SA or imex:split.kinematics=explicit:deduce_implicit_rhs=true");
   cmd->add_option("--levels", a->levels, "tolerances / step sizes per scheme")->check(CLI::Range(1, 10));
   cmd->add_option("--set", a->sets, "override a case key: KEY=VALUE (repeatable)");
   cmd->add_flag("!--no-plot", a->plot, "skip the figure");

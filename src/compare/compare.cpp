@@ -71,7 +71,36 @@ ComparedChannels compared_channels(const model::Model& m) {
   return ch;
 }
 
+Variant parse_variant(const std::string& spec) {
+  Variant v;
+  v.label = spec;
+  const size_t colon = spec.find(':');
+  v.scheme = solve::scheme_from_name(spec.substr(0, colon));
+  for (size_t start = colon; start != std::string::npos;) {
+    const size_t next = spec.find(':', start + 1);
+    const std::string item = spec.substr(start + 1, next == std::string::npos ? std::string::npos : next - start - 1);
+    if (item.find('=') == std::string::npos || item.front() == '=')
+      throw std::invalid_argument("scheme variant '" + spec + "': item '" + item +
+                                  "' is not KEY=VALUE (KEY a key of the solver block, e.g. imex_table=ARK548L2SA)");
+    v.solver_sets.push_back("solver." + item);
+    start = next;
+  }
+  return v;
+}
+
 std::vector<CompareRow> run_comparison(const io::Case& c, const CompareOptions& opt) {
+  std::vector<Variant> variants;
+  std::vector<const io::Case*> cases;
+  for (solve::Scheme s : opt.schemes) {
+    variants.push_back({solve::scheme_name(s), s, {}});
+    cases.push_back(&c);
+  }
+  return run_comparison(c, variants, cases, opt);
+}
+
+std::vector<CompareRow> run_comparison(const io::Case& c, const std::vector<Variant>& variants,
+                                       const std::vector<const io::Case*>& cases, const CompareOptions& opt) {
+  if (cases.size() != variants.size()) throw std::invalid_argument("run_comparison: one case per variant");
   std::vector<double> y0 = model::reference_state(c.model);
   if (c.start_from_equilibrium) {
     const auto eq = solve::solve_static_equilibrium(c.model, c.run.t_start_s, y0);
@@ -92,12 +121,14 @@ std::vector<CompareRow> run_comparison(const io::Case& c, const CompareOptions& 
   const double ref_t_derail = ref.result.derailed() ? ref.result.derailments.front().t_s : -1;
 
   std::vector<CompareRow> rows;
-  for (solve::Scheme scheme : opt.schemes) {
+  for (size_t vi = 0; vi < variants.size(); ++vi) {
+    const solve::Scheme scheme = variants[vi].scheme;
+    const io::Case& vc = *cases[vi];
     for (int level = 0; level < opt.levels; ++level) {
-      solve::SolverOptions o = c.solver;
+      solve::SolverOptions o = vc.solver;
       o.scheme = scheme;
       CompareRow row;
-      row.scheme = solve::scheme_name(scheme);
+      row.scheme = variants[vi].label;
       if (scheme == solve::Scheme::CentralDifference) {
         // From the stable step downwards, halving.
         o.cd_step_s = 0;
@@ -105,13 +136,13 @@ std::vector<CompareRow> run_comparison(const io::Case& c, const CompareOptions& 
       } else {
         const double f = std::pow(10.0, -level);
         o.rtol = opt.rtol_loosest * f;
-        const double scale = o.rtol / c.solver.rtol;
-        o.atol_position_m = c.solver.atol_position_m * scale;
-        o.atol_velocity_mps = c.solver.atol_velocity_mps * scale;
-        o.atol_internal = c.solver.atol_internal * scale;
+        const double scale = o.rtol / vc.solver.rtol;
+        o.atol_position_m = vc.solver.atol_position_m * scale;
+        o.atol_velocity_mps = vc.solver.atol_velocity_mps * scale;
+        o.atol_internal = vc.solver.atol_internal * scale;
         row.setting = format_setting("rtol", o.rtol);
       }
-      const Run r = run_once(c, o, y0, ch);
+      const Run r = run_once(vc, o, y0, ch);
       const auto& s = r.result.stats;
       if (scheme == solve::Scheme::CentralDifference) row.setting = format_setting("h", o.cd_safety * s.stable_step_s);
       row.ok = r.result.ok;

@@ -8,4 +8,5 @@ add_library(quakerail_io STATIC
 add_library(quakerail::io ALIAS quakerail_io)
 target_link_libraries(quakerail_io
   PUBLIC quakerail_schema quakerail_solve quakerail_railway nlohmann_json::nlohmann_json
+  PRIVATE fmt::fmt
   PRIVATE quakerail_warnings)

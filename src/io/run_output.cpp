@@ -2,8 +2,10 @@
 #include "quakerail/io/run_output.hpp"
 
 #include <cstdio>
-#include <iomanip>
+#include <iterator>
 #include <stdexcept>
+
+#include <fmt/format.h>
 
 namespace quakerail::io {
 
@@ -89,14 +91,16 @@ TimeseriesWriter::TimeseriesWriter(const model::Model& m, const std::string& pat
   out_ << "t_s";
   for (const auto& c : channels_) out_ << ',' << c.name;
   out_ << '\n';
-  out_ << std::setprecision(10);
 }
 
 void TimeseriesWriter::sample(double t, const double* y, const model::Modes& modes) {
   using S = Channel::Source;
   // Element outputs at this instant: one RHS evaluation in the writer's own workspace.
   model::rhs(model_, modes, model::Part::All, t, y, ydot_.data(), ws_);
-  out_ << t;
+  // fmt's "{:.10g}" is printf's %.10g (what the stream's precision 10 gave), 5x faster.
+  line_.clear();
+  auto it = std::back_inserter(line_);
+  fmt::format_to(it, "{:.10g}", t);
   for (const auto& c : channels_) {
     double v = 0;
     switch (c.source) {
@@ -120,9 +124,10 @@ void TimeseriesWriter::sample(double t, const double* y, const model::Modes& mod
       case S::WheelFlange:
       case S::WheelSlabNormal: v = wheel_output(model_, ws_, c.index, c.source); break;
     }
-    out_ << ',' << v;
+    fmt::format_to(it, ",{:.10g}", v);
   }
-  out_ << '\n';
+  line_ += '\n';
+  out_ << line_;
   if (++rows_ % 200 == 0) out_.flush();
 }
 

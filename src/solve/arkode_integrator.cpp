@@ -122,6 +122,7 @@ ArkodeIntegrator::ArkodeIntegrator(OdeSystem& sys, const SolverOptions& opt, dou
   check(ARKStepSetLinearSolutionScaling(mem_, SUNFALSE), "ARKStepSetLinearSolutionScaling");
   if (opt.max_nonlinear_iters > 0)
     check(ARKStepSetMaxNonlinIters(mem_, opt.max_nonlinear_iters), "ARKStepSetMaxNonlinIters");
+  if (opt.deduce_implicit_rhs) check(ARKStepSetDeduceImplicitRhs(mem_, SUNTRUE), "ARKStepSetDeduceImplicitRhs");
   if (opt.predictor >= 0) check(ARKStepSetPredictorMethod(mem_, opt.predictor), "ARKStepSetPredictorMethod");
 }
 

@@ -61,3 +61,33 @@ TEST(Compare, ReferenceAndRunsAreDeterministic) {
   EXPECT_EQ(a[0].steps, b[0].steps);
   EXPECT_EQ(a[0].rhs_evals, b[0].rhs_evals);
 }
+
+TEST(Compare, ParsesSchemeVariants) {
+  const auto v = compare::parse_variant("imex:imex_table=ARK548L2SA:split.kinematics=explicit");
+  EXPECT_EQ(v.scheme, solve::Scheme::Imex);
+  EXPECT_EQ(v.label, "imex:imex_table=ARK548L2SA:split.kinematics=explicit");
+  ASSERT_EQ(v.solver_sets.size(), 2u);
+  EXPECT_EQ(v.solver_sets[0], "solver.imex_table=ARK548L2SA");
+  EXPECT_EQ(v.solver_sets[1], "solver.split.kinematics=explicit");
+  EXPECT_TRUE(compare::parse_variant("cd").solver_sets.empty());
+  EXPECT_THROW(compare::parse_variant("imex:ARK548L2SA"), std::invalid_argument);
+  EXPECT_THROW(compare::parse_variant("rk4"), std::invalid_argument);
+}
+
+TEST(Compare, VariantsRunWithTheirOwnSolverBlock) {
+  // The same scheme with another ARK table: a different method, so other step counts, and both
+  // converge to the same reference.
+  const io::Case base = short_case();
+  const auto v548 = compare::parse_variant("imex:imex_table=ARK548L2SA");
+  const io::Case c548 = io::load_case(std::string(QUAKERAIL_SOURCE_DIR) + "/cases/two_body_stopper_damper.yaml",
+                                      {"time.end_s=2.0", v548.solver_sets[0]});
+  EXPECT_EQ(c548.solver.imex_table, "ARK548L2SA");
+  compare::CompareOptions opt;
+  opt.levels = 2;
+  const auto rows = compare::run_comparison(base, {compare::parse_variant("imex"), v548}, {&base, &c548}, opt);
+  ASSERT_EQ(rows.size(), 4u);
+  EXPECT_EQ(rows[2].scheme, "imex:imex_table=ARK548L2SA");
+  EXPECT_NE(rows[1].steps, rows[3].steps);
+  for (const auto& r : rows) EXPECT_TRUE(r.ok) << r.scheme << " " << r.setting;
+  EXPECT_LT(rows[3].err_rel_lateral_mm, 0.1 * rows[2].err_rel_lateral_mm);
+}

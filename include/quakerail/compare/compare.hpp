@@ -43,7 +43,24 @@ struct ComparedChannels {
 };
 ComparedChannels compared_channels(const model::Model& m);
 
-/// Runs the reference and every scheme/setting; rows in scheme order, tightest setting last.
+/// One compared method: a scheme run on a case loaded with the method's own solver overrides
+/// (an ARK table, the ImEx split, Newton options), e.g. "imex:imex_table=ARK548L2SA".
+struct Variant {
+  std::string label;                   // the CSV's scheme column
+  solve::Scheme scheme = solve::Scheme::Imex;
+  std::vector<std::string> solver_sets;  // case overrides, "solver.KEY=VALUE"
+};
+
+/// Parses "SCHEME[:KEY=VALUE[:KEY=VALUE...]]", KEY a key of the case file's solver block
+/// (e.g. "imex:split.kinematics=explicit"). Throws std::invalid_argument on a bad scheme or item.
+Variant parse_variant(const std::string& spec);
+
+/// Runs the reference (on `c`) and every variant over the tolerance levels; `cases[i]` is the
+/// case loaded with variants[i].solver_sets. Rows in variant order, tightest setting last.
+std::vector<CompareRow> run_comparison(const io::Case& c, const std::vector<Variant>& variants,
+                                       const std::vector<const io::Case*>& cases, const CompareOptions& opt);
+
+/// The same for plain schemes (opt.schemes) on `c`.
 std::vector<CompareRow> run_comparison(const io::Case& c, const CompareOptions& opt);
 
 /// Writes the rows with the header

@@ -40,6 +40,7 @@ class TimeseriesWriter : public solve::Observer {
   model::Workspace ws_;
   std::vector<double> ydot_;
   std::ofstream out_;
+  std::string line_;  // one formatted row, reused (no allocation per sample)
   std::vector<model::EventRecord> events_;
   long rows_ = 0;
 };

@@ -35,6 +35,9 @@ struct SolverOptions {
   // tolerances (docs/solvers.md), so they are opt-in.
   int max_nonlinear_iters = 0;        // per stage solve; 0 = ARKODE default (3)
   int predictor = -1;                 // ARKODE predictor method 0-5; -1 = ARKODE default (0, trivial)
+  // imex, dirk: take each implicit stage derivative from the Newton solution instead of a new
+  // evaluation of the implicit part (ARKStepSetDeduceImplicitRhs; docs/solvers.md).
+  bool deduce_implicit_rhs = false;
   double cd_step_s = 0;               // central difference step; 0 = safety * stable step [s]
   double cd_safety = 0.9;             // fraction of the stable step (LS-DYNA TSSFAC) [-]
 };
