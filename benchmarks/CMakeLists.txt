@@ -5,5 +5,6 @@ target_link_libraries(bench_multibody PRIVATE quakerail_solve benchmark::benchma
   SUNDIALS::sunmatrixsparse SUNDIALS::sunlinsolklu SUNDIALS::nvecserial quakerail_warnings)
 add_subdirectory(contact)
 add_executable(bench_vehicle bench_vehicle.cpp)
-target_link_libraries(bench_vehicle PRIVATE quakerail_io benchmark::benchmark quakerail_warnings)
+target_link_libraries(bench_vehicle PRIVATE quakerail_io benchmark::benchmark
+  SUNDIALS::sunmatrixsparse SUNDIALS::sunlinsolklu SUNDIALS::nvecserial quakerail_warnings)
 target_compile_definitions(bench_vehicle PRIVATE QUAKERAIL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
