@@ -20,6 +20,7 @@ namespace {
 struct CompareArgs {
   std::string case_file, out_dir, schemes = "imex,erk,cd,dirk";
   int levels = 4;
+  double reference_rtol = 1e-10, rtol_loosest = 1e-3;
   std::vector<std::string> sets;
   bool plot = true;
 };
@@ -28,6 +29,8 @@ void run_compare(const CompareArgs& a) {
   const io::Case c = io::load_case(a.case_file, a.sets);
   compare::CompareOptions opt;
   opt.levels = a.levels;
+  opt.reference_rtol = a.reference_rtol;
+  opt.rtol_loosest = a.rtol_loosest;
   // Each variant runs on the case loaded with its own solver overrides (after the --set ones).
   std::vector<compare::Variant> variants;
   std::vector<std::unique_ptr<io::Case>> loaded;
@@ -69,6 +72,10 @@ void add_compare_command(CLI::App& app) {
                   "comma-separated list of imex, erk, cd, dirk; each may carry solver-block overrides, "
                   "e.g. imex:imex_table=ARK548L2SA or imex:split.kinematics=explicit:deduce_implicit_rhs=true");
   cmd->add_option("--levels", a->levels, "tolerances / step sizes per scheme")->check(CLI::Range(1, 10));
+  cmd->add_option("--reference-rtol", a->reference_rtol, "rtol of the imex reference run (atol scaled alike)")
+      ->check(CLI::Range(1e-14, 1e-3));
+  cmd->add_option("--rtol-loosest", a->rtol_loosest, "loosest rtol of the adaptive schemes (then /10, /100, ...)")
+      ->check(CLI::Range(1e-12, 0.1));
   cmd->add_option("--set", a->sets, "override a case key: KEY=VALUE (repeatable)");
   cmd->add_flag("!--no-plot", a->plot, "skip the figure");
   cmd->callback([a] { run_compare(*a); });
