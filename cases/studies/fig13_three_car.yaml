@@ -22,5 +22,8 @@ excitation_cases:
 duration:
   periods: 5
   free_s: 5
-criteria: [lateral_70mm]
+# The paper's criterion (+-70 mm relative lateral wheel/rail displacement) is the first one a
+# derailing wheel reaches; `any` lets each run end there (stop_at_derailment).
+criteria: [any]
 stop_at_derailment: true
+stop_at_derailment_key: derailment.stop_at_first
