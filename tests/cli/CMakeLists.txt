@@ -23,7 +23,7 @@ add_test(NAME cli.vtk_animation_opens_in_vtk COMMAND ${CMAKE_COMMAND} -E env
 # The paper's studies are valid study files with the expected task counts (nothing is run).
 add_test(NAME cli.study_fig09_parses COMMAND quakerail sweep ${cases}/studies/fig09_single_car.yaml
          -o ${CMAKE_CURRENT_BINARY_DIR}/fig09 --limits-only -q)
-set_tests_properties(cli.study_fig09_parses PROPERTIES PASS_REGULAR_EXPRESSION "fig09_single_car: 28 tasks")
+set_tests_properties(cli.study_fig09_parses PROPERTIES PASS_REGULAR_EXPRESSION "fig09_single_car: 56 tasks")
 add_test(NAME cli.study_fig13_parses COMMAND quakerail sweep ${cases}/studies/fig13_three_car.yaml
          -o ${CMAKE_CURRENT_BINARY_DIR}/fig13 --limits-only -q)
 set_tests_properties(cli.study_fig13_parses PROPERTIES PASS_REGULAR_EXPRESSION "fig13_three_car: 64 tasks")
