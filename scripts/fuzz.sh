@@ -44,12 +44,18 @@ while IFS= read -r f; do
 done < <(find "${refs[@]}" tests/contact/data tests/excitation/data -type f)
 seed fuzz_profile 02 tests/contact/data/bad_loop_guard.dat
 
+# Dictionary of the case targets: every case-file key (docs/case_file.md) and enum value.
+dict="$work/case_keys.dict"
+grep -o '^| `[A-Za-z_0-9.]*`' docs/case_file.md | tr -d '|` ' | sort -u | sed 's/.*/"&:"/' >"$dict"
+grep -o '`[a-z_0-9]*`' docs/case_file.md | tr -d '`' | sort -u | sed 's/.*/"&"/' >>"$dict"
+
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:suppressions=$PWD/scripts/sanitizers/lsan.supp"
 export LSAN_OPTIONS="suppressions=$PWD/scripts/sanitizers/lsan.supp"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
 run() {  # run TARGET -> log in build-fuzz/TARGET.log
-  local t="$1"
-  if build-fuzz/"$t" -max_total_time="$secs" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
+  local t="$1" extra=()
+  case "$t" in fuzz_case_*) extra=(-dict="$dict") ;; esac
+  if build-fuzz/"$t" "${extra[@]}" -max_total_time="$secs" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
        -print_final_stats=1 -artifact_prefix="build-fuzz/artifacts/$t/" "$work/$t" >"build-fuzz/$t.log" 2>&1; then
     echo "fuzz: $t: no finding in ${secs} s ($(grep -o 'stat::number_of_executed_units: *[0-9]*' "build-fuzz/$t.log" | grep -o '[0-9]*$') inputs)"
   else

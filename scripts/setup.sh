@@ -12,6 +12,7 @@ packages=(
   libyaml-cpp-dev libcli11-dev libfmt-dev nlohmann-json3-dev libtbb-dev
   libopenmpi-dev openmpi-bin
   python3-matplotlib python3-numpy python3-vtk9
+  clang libclang-rt-14-dev
 )
 
 # Install only what is missing (apt-get update is slow; skip it when nothing is needed).

@@ -14,6 +14,11 @@ set_tests_properties(cli.run_two_body PROPERTIES PASS_REGULAR_EXPRESSION "two_bo
 add_test(NAME cli.deterministic COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:quakerail>
          -DCASE=${cases}/two_body_stopper_damper.yaml -DOUT=${CMAKE_CURRENT_BINARY_DIR}/determinism
          -P ${CMAKE_CURRENT_SOURCE_DIR}/run_twice.cmake)
+# The railway level too (contact with the Embree broad phase, derailment monitors): 0.4 s of the
+# derailing 2 Hz single car.
+add_test(NAME cli.deterministic_single_car COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:quakerail>
+         -DCASE=${cases}/single_car_sine_2Hz.yaml -DOUT=${CMAKE_CURRENT_BINARY_DIR}/determinism_car
+         "-DARGS=--set;time.end_s=0.4" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_twice.cmake)
 add_test(NAME cli.failed_run_keeps_outputs COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:quakerail>
          -DCASE=${cases}/two_body_stopper_damper.yaml -DOUT=${CMAKE_CURRENT_BINARY_DIR}/failed
          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_failed_run.cmake)
@@ -29,3 +34,12 @@ add_test(NAME cli.study_fig13_parses COMMAND quakerail sweep ${cases}/studies/fi
 set_tests_properties(cli.study_fig13_parses PROPERTIES PASS_REGULAR_EXPRESSION "fig13_three_car: 64 tasks")
 add_test(NAME cli.vtk_single_car_opens_in_vtk COMMAND ${CMAKE_COMMAND} -E env
          sh -c "$<TARGET_FILE:quakerail> run ${cases}/single_car_sine_2Hz.yaml -o ${CMAKE_CURRENT_BINARY_DIR}/vtk_car --set time.end_s=0.3 --vtk --vtk-dt 0.1 && /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/read_vtk.py ${CMAKE_CURRENT_BINARY_DIR}/vtk_car/vtk/animation.pvd 16")
+# Rejected inputs: exit code 2 and the message (file:line), never an abort (expect_rejected.cmake).
+function(quakerail_cli_rejects name input message)
+  add_test(NAME cli.rejects_${name} COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:quakerail>
+           -DINPUT=${input} -DMESSAGE=${message} -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_rejected.cmake)
+endfunction()
+quakerail_cli_rejects(missing_file /nonexistent.yaml "/nonexistent.yaml.*error")
+quakerail_cli_rejects(malformed_yaml ${CMAKE_CURRENT_SOURCE_DIR}/data/malformed.yaml "malformed.yaml:4:1: error: YAML syntax")
+quakerail_cli_rejects(bad_rail_profile ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_rail_profile.yaml
+                      "bad_loop_guard.dat:3: error: profile is not monotonic.*bad_rail_profile.yaml:7:17: error: contact.rail_profile")

@@ -16,10 +16,10 @@ const std::string kDataDir = std::string(QUAKERAIL_TEST_DATA_DIR) + "/data/";
 
 // A line holding only a form feed: split_fields found no field and fields[0] was read out of
 // bounds (UBSan: reference binding to null pointer). The file's real mistake comes later: a row
-// with four fields on line 14 (the third field starts in column 5).
+// with four fields on line 15 (the third field starts in column 5).
 TEST(excitation_FuzzRegression, FormFeedLineIsBlankInCsv) {
   const std::string path = kDataDir + "fuzz_blank_formfeed_line.csv";
-  expect_input_error([&] { read_csv_record(path, {AccelerationUnit::g, 0.0}); }, path, 14, 5,
+  expect_input_error([&] { read_csv_record(path, {AccelerationUnit::g, 0.0}); }, path, 15, 5,
                      "expected 2 columns (time [s], acceleration [g]), found 4");
 }
 
@@ -39,7 +39,7 @@ TEST(excitation_FuzzRegression, LinesOfOnlyControlBlanksAreSkipped) {
 TEST(excitation_FuzzRegression, HugeNptsDoesNotAllocateBeforeTheCountCheck) {
   const std::string text = "PEER\nrecord\nACCELERATION TIME SERIES IN UNITS OF G\n"
                            "NPTS=  999999999, DT=   .0100 SEC\n0.1 0.2 0.3\n";
-  expect_input_error([&] { parse_peer_at2(text, "huge.AT2"); }, "huge.AT2", 4, 7,
+  expect_input_error([&] { parse_peer_at2(text, "huge.AT2"); }, "huge.AT2", 4, 8,
                      "NPTS = 999999999 but the file holds 3 values");
 }
 

@@ -7,11 +7,16 @@ quakerail_add_test(test_study
 set(study_data ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set(study_out ${CMAKE_CURRENT_BINARY_DIR}/cli)
 find_package(MPI COMPONENTS CXX)
+set(sanitized OFF)
+if(QUAKERAIL_SANITIZE)
+  set(sanitized ON)
+endif()
 
 # -j 1, -j 2 and mpirun -n 2 give byte-identical limits.csv (the mpirun leg only with MPI).
 add_test(NAME study.sweep_identical_across_workers
          COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:quakerail> -DSTUDY=${study_data}/two_body.study.yaml
                  -DOUT=${study_out}/parallel -DMPIEXEC=${MPIEXEC_EXECUTABLE}
+                 -DMPI_NO_LEAK_CHECK=${sanitized}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/sweep_identical.cmake)
 set_tests_properties(study.sweep_identical_across_workers PROPERTIES FIXTURES_SETUP study_results TIMEOUT 120)
 

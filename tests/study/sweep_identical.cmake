@@ -20,7 +20,14 @@ if(MPIEXEC)
   if(version MATCHES "Open MPI|OpenRTE")
     set(flags --allow-run-as-root --oversubscribe)
   endif()
-  sweep(mpi2 ${MPIEXEC} ${flags} -n 2 ${EXE} sweep ${STUDY} -o ${OUT}/mpi2)
+  # Sanitizer build (docs/reliability.md): Open MPI's MPI_Init leaks in plugins it has unloaded by
+  # exit, so LeakSanitizer cannot symbolize (or suppress) them; the ranks run without the leak
+  # check, with ASan and UBSan on. The -j legs above keep the leak check.
+  set(env "")
+  if(MPI_NO_LEAK_CHECK)
+    set(env ${CMAKE_COMMAND} -E env "ASAN_OPTIONS=$ENV{ASAN_OPTIONS}:detect_leaks=0")
+  endif()
+  sweep(mpi2 ${env} ${MPIEXEC} ${flags} -n 2 ${EXE} sweep ${STUDY} -o ${OUT}/mpi2)
   list(APPEND dirs mpi2)
 else()
   message(STATUS "MPI not found: mpirun leg skipped")

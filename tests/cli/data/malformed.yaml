@@ -1,0 +1,3 @@
+case:
+  name: broken
+time: [1, 2
