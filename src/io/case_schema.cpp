@@ -125,6 +125,7 @@ const Schema kSolverSchema{
         string("dirk_table").def("ARK436L2SA").doc("DIRK table for dirk: an ARK name above or an ARKODE DIRK name without the ARKODE_ prefix (e.g. SDIRK_5_3_4)"),
         string("erk_table").def("DORMAND_PRINCE_7_4_5").doc("ARKODE ERK table name without the ARKODE_ prefix"),
         integer("jacobian_max_age_steps").min(1).def("20").doc("steps between Jacobian updates"),
+        integer("max_error_test_failures").min(1).max(100).def("20").doc("adaptive schemes: error-test failures allowed in one step before the run fails (ARKODE's default: 7)"),
         integer("max_nonlinear_iters").min(0).max(50).def("0").doc("imex/dirk: Newton iterations per stage before a convergence failure, 0 = ARKODE's default (3)"),
         integer("predictor").min(-1).max(5).def("-1").doc("imex/dirk: ARKODE predictor method for the Newton initial guess (0 trivial ... 5), -1 = ARKODE's default (0)"),
         boolean("deduce_implicit_rhs").def("false").doc("imex/dirk: stage derivatives of the implicit part from the Newton solution, not a new evaluation (docs/solvers.md)"),

@@ -66,6 +66,7 @@ ArkodeIntegrator::ArkodeIntegrator(OdeSystem& sys, const SolverOptions& opt, dou
     check(ERKStepSVtolerances(mem_, opt.rtol, atol_), "ERKStepSVtolerances");
     check(ERKStepSetTableName(mem_, ("ARKODE_" + opt.erk_table).c_str()), "ERKStepSetTableName");
     check(ERKStepSetMaxNumSteps(mem_, 1'000'000), "ERKStepSetMaxNumSteps");
+    check(ERKStepSetMaxErrTestFails(mem_, opt.max_error_test_failures), "ERKStepSetMaxErrTestFails");
     check(ERKStepSetErrHandlerFn(mem_, &ArkodeIntegrator::error_handler, this), "ERKStepSetErrHandlerFn");
     if (opt.max_step_s > 0) check(ERKStepSetMaxStep(mem_, opt.max_step_s), "ERKStepSetMaxStep");
     if (opt.initial_step_s > 0) check(ERKStepSetInitStep(mem_, opt.initial_step_s), "ERKStepSetInitStep");
@@ -90,6 +91,7 @@ ArkodeIntegrator::ArkodeIntegrator(OdeSystem& sys, const SolverOptions& opt, dou
     check(ARKStepSetTableName(mem_, dirk.c_str(), "ARKODE_ERK_NONE"), "ARKStepSetTableName");
   }
   check(ARKStepSetMaxNumSteps(mem_, 1'000'000), "ARKStepSetMaxNumSteps");
+  check(ARKStepSetMaxErrTestFails(mem_, opt.max_error_test_failures), "ARKStepSetMaxErrTestFails");
   check(ARKStepSetErrHandlerFn(mem_, &ArkodeIntegrator::error_handler, this), "ARKStepSetErrHandlerFn");
   if (opt.max_step_s > 0) check(ARKStepSetMaxStep(mem_, opt.max_step_s), "ARKStepSetMaxStep");
   if (opt.initial_step_s > 0) check(ARKStepSetInitStep(mem_, opt.initial_step_s), "ARKStepSetInitStep");

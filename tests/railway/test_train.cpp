@@ -74,3 +74,19 @@ TEST(Train, BundledThreeCarCasesLoad) {
     EXPECT_EQ(c.model.wheel_contacts.size(), 24u) << name;
   }
 }
+
+// A 5-mm shake of car 1 only: the couplers of the resting cars sit at their buffer kink (zero
+// stroke), where ARKODE's default limit of 7 error-test failures per step ended the run at
+// t = 3.99 s (cases/studies/fig13_three_car.yaml). The run must reach its end, and so small an
+// input must not derail any wheel.
+TEST(Train, SmallPartialExcitationWithCouplersAtTheirKinkRunsToTheEnd) {
+  const io::Case c = io::load_case(kCase, {"excitation.sine.start=tapered", "train.excited_cars=[1]",
+                                           "excitation.sine.frequency_hz=2", "excitation.sine.amplitude_mm=5",
+                                           "time.end_s=7.5"});
+  std::vector<double> y = model::reference_state(c.model);
+  ASSERT_TRUE(solve::solve_static_equilibrium(c.model, 0.0, y).converged);
+  const auto res = solve::simulate(c.model, c.solver, c.run, y, nullptr);
+  EXPECT_TRUE(res.ok) << res.failure;
+  EXPECT_NEAR(res.t_reached_s, 7.5, 1e-9);
+  EXPECT_FALSE(res.derailed());
+}

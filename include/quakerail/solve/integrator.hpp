@@ -30,6 +30,10 @@ struct SolverOptions {
   std::string dirk_table = "ARK436L2SA";  // DIRK half of an ARK pair, or SDIRK_5_3_4
   std::string erk_table = "DORMAND_PRINCE_7_4_5";  // ARKODE ERK table name without ARKODE_
   int jacobian_max_age_steps = 20;    // ARKODE msbj: steps between Jacobian re-evaluations
+  // Error-test failures allowed in one step before the run fails (ARKODE's default is 7). A train
+  // at rest has its coupler buffers at their kink (zero stroke); there 7 step reductions after a
+  // mode switch were not always enough (5-mm runs of cases/studies/fig13_three_car.yaml failed).
+  int max_error_test_failures = 20;
   // Newton iteration (imex, dirk). ARKODE's defaults are kept: on the single car, 8 iterations or
   // the cutoff-order predictor (3) are 1.5-2x faster but the global error grows 3-6x at the same
   // tolerances (docs/solvers.md), so they are opt-in.
