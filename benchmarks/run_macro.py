@@ -38,7 +38,9 @@ RUNS = [
 COMPARES = [
     ("single_car_520mm", "cases/single_car_sine_0p5Hz_520mm.yaml",
      "imex,imex:deduce_implicit_rhs=true,imex:imex_table=ARK548L2SA,cd", 3, 1e-9),
-    ("three_car_car1_only_520mm", "cases/three_car_car1_only_0p5Hz_520mm.yaml", "imex,cd", 3, 1e-8),
+    # At rtol 1e-8 the three-car reference run failed (Newton convergence, step size collapse at
+    # 6.68 s, after the derailment); 1e-7 is used.
+    ("three_car_car1_only_520mm", "cases/three_car_car1_only_0p5Hz_520mm.yaml", "imex,cd", 3, 1e-7),
 ]
 
 
@@ -115,6 +117,7 @@ def main():
     ap.add_argument("--exe", default=os.path.join(ROOT, "build", "quakerail"))
     ap.add_argument("--only", choices=["runs", "compare"])
     ap.add_argument("--end-s", type=float, default=0.0, help="shorten every case to this end time [s]")
+    ap.add_argument("--select", default="", help="comma-separated names of the runs/comparisons to do (default: all)")
     a = ap.parse_args()
     if not os.access(a.exe, os.X_OK):
         sys.exit(f"run_macro: {a.exe} not found; build first (bash scripts/setup.sh)")
@@ -124,16 +127,26 @@ def main():
         "paper_reference": "LS-DYNA, about 45 min per 15-s three-car case on a dual-core PC (Goto et al. 2025)",
         "runs": [], "compare": [],
     }
+    selected = set(filter(None, a.select.split(",")))
     with tempfile.TemporaryDirectory(prefix="quakerail_macro_") as tmp:
         if a.only != "compare":
             for name, case, sets in RUNS:
+                if selected and name not in selected:
+                    continue
                 r = run_case(a.exe, name, case, sets, a.end_s, tmp)
                 print(f"{name:34} wall {r['wall_time_s']:8.2f} s  RTF {r['real_time_factor']:7.3f}  "
                       f"steps {r['solver']['steps']:7}  jac {r['solver']['jacobian_evals']:6}", flush=True)
                 result["runs"].append(r)
         if a.only != "runs":
             for name, case, schemes, levels, reference_rtol in COMPARES:
-                c = run_compare(a.exe, name, case, schemes, levels, reference_rtol, a.end_s, tmp)
+                if selected and name not in selected:
+                    continue
+                try:
+                    c = run_compare(a.exe, name, case, schemes, levels, reference_rtol, a.end_s, tmp)
+                except RuntimeError as e:  # recorded; the other measurements are kept
+                    print(f"compare {name}: FAILED: {e}", flush=True)
+                    result["compare"].append({"name": name, "case": case, "error": str(e)})
+                    continue
                 print(f"compare {name:26} {c['wall_time_s']:8.1f} s", flush=True)
                 for r in c["rows"]:
                     print(f"  {r['scheme']:30} {r['setting']:12} wall {r['wall_time_s']:8.2f} s  "
