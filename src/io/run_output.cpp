@@ -171,7 +171,13 @@ nlohmann::json run_summary(const Case& c, const solve::RunResult& r, const std::
   nlohmann::json all = nlohmann::json::array();
   for (const auto& d : r.derailments) all.push_back({{"t_s", d.t_s}, {"wheel", d.wheel}, {"criterion", d.criterion}});
   j["derailment_criteria"] = all;
-  if (!r.ok) j["failure"] = {{"t_s", r.t_reached_s}, {"cause", r.failure}};
+  if (!r.ok) {
+    j["failure"] = {{"t_s", r.t_reached_s}, {"cause", r.failure}};
+    if (!r.failure_element.empty()) {
+      j["failure"]["element"] = r.failure_element;
+      j["failure"]["state"] = r.failure_state;
+    }
+  }
   return j;
 }
 

@@ -182,6 +182,15 @@ std::string state_name(const Model& m, int i) {
   return "state[" + std::to_string(i) + "]";
 }
 
+std::string state_owner(const Model& m, int i) {
+  for (const Body& b : m.bodies)
+    if (b.q_offset >= 0 && ((i >= b.q_offset && i < b.q_offset + b.ndof) || (i >= b.v_offset && i < b.v_offset + b.ndof)))
+      return b.name;
+  for (const WheelContact& c : m.wheel_contacts)
+    if (i >= c.z_offset && i < c.z_offset + static_cast<int>(c.contact->bristle_state_count())) return c.name;
+  return "state[" + std::to_string(i) + "]";
+}
+
 std::vector<double> reference_state(const Model& m) {
   std::vector<double> y(m.n_state(), 0.0);
   for (const Body& b : m.bodies) {

@@ -6,6 +6,7 @@
 #include <sunmatrix/sunmatrix_sparse.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <exception>
 #include <map>
@@ -269,8 +270,31 @@ Advance ArkodeIntegrator::advance(double t_out, double t_stop, double* y) {
     std::free(name);
     if (!failure_.empty()) r.message += "; " + failure_;
     if (!last_error_.empty()) r.message += "; " + last_error_;
+    r.failure_state = failure_state();
   }
   return r;
+}
+
+// After a failure: the non-finite state if an evaluation was non-finite, else the state with the
+// largest weighted local error estimate of the last attempted step.
+int ArkodeIntegrator::failure_state() const {
+  if (!failure_.empty() && sys_.non_finite_state() >= 0) return sys_.non_finite_state();
+  N_Vector ele = N_VClone(y_), ew = N_VClone(y_);
+  int worst = -1;
+  const int ok = erk_ ? (ERKStepGetEstLocalErrors(mem_, ele) == ARK_SUCCESS && ERKStepGetErrWeights(mem_, ew) == ARK_SUCCESS)
+                      : (ARKStepGetEstLocalErrors(mem_, ele) == ARK_SUCCESS && ARKStepGetErrWeights(mem_, ew) == ARK_SUCCESS);
+  if (ok) {
+    double largest = 0;
+    const double *e = N_VGetArrayPointer(ele), *w = N_VGetArrayPointer(ew);
+    for (int i = 0; i < sys_.size(); ++i)
+      if (std::isfinite(e[i] * w[i]) && std::abs(e[i] * w[i]) > largest) {
+        largest = std::abs(e[i] * w[i]);
+        worst = i;
+      }
+  }
+  N_VDestroy(ele);
+  N_VDestroy(ew);
+  return worst;
 }
 
 SolverStats ArkodeIntegrator::read_counters() const {

@@ -40,6 +40,7 @@ class ArkodeIntegrator final : public Integrator {
   int evaluate(model::Part part, double t, N_Vector y, N_Vector ydot);
   void write_pattern(SUNMatrix M) const;
   SolverStats read_counters() const;
+  int failure_state() const;
   void accumulate_counters();
 
   OdeSystem& sys_;

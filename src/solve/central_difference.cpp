@@ -51,6 +51,7 @@ class CentralDifference final : public Integrator {
       if (!sys_.rhs(Part::All, t_, y_.data(), ydot_.data())) {
         r.status = Advance::Status::Failed;
         r.message = "non-finite right-hand side at t = " + std::to_string(t_) + " s (" + sys_.non_finite_description() + ")";
+        r.failure_state = sys_.non_finite_state();
         r.t = t_;
         std::copy(y_.begin(), y_.end(), y);
         return r;

@@ -51,6 +51,10 @@ RunResult simulate(const model::Model& model, const SolverOptions& solver, const
       if (adv.status == Advance::Status::Failed) {
         res.ok = false;
         res.failure = adv.message;
+        if (adv.failure_state >= 0) {
+          res.failure_element = model::state_owner(model, adv.failure_state);
+          res.failure_state = model::state_name(model, adv.failure_state);
+        }
         break;
       }
       // Events: flip the modes of every element whose root fired, then restart there.

@@ -22,6 +22,9 @@ add_test(NAME cli.deterministic_single_car COMMAND ${CMAKE_COMMAND} -DEXE=$<TARG
 add_test(NAME cli.failed_run_keeps_outputs COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:quakerail>
          -DCASE=${cases}/two_body_stopper_damper.yaml -DOUT=${CMAKE_CURRENT_BINARY_DIR}/failed
          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_failed_run.cmake)
+add_test(NAME cli.failed_run_names_the_element COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:quakerail>
+         -DCASE=${cases}/three_car_in_phase_1Hz.yaml -DOUT=${CMAKE_CURRENT_BINARY_DIR}/failed_element
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/check_failure_element.cmake)
 # Animation output opened by VTK's own XML reader (python3-vtk9).
 add_test(NAME cli.vtk_animation_opens_in_vtk COMMAND ${CMAKE_COMMAND} -E env
          sh -c "$<TARGET_FILE:quakerail> run ${cases}/two_body_stopper_damper.yaml -o ${CMAKE_CURRENT_BINARY_DIR}/vtk_run --vtk --vtk-dt 0.2 && /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/read_vtk.py ${CMAKE_CURRENT_BINARY_DIR}/vtk_run/vtk/animation.pvd 3")

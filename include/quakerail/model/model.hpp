@@ -240,6 +240,8 @@ struct Model {
 /// Readable name of state index i, e.g. "car1.wheelset2.q[1] (y_m)" or "car1.wheelset2.left.z[0]"
 /// (for failure reports).
 std::string state_name(const Model& model, int i);
+/// The body or wheel contact that state i belongs to (e.g. "car1.rail4.left").
+std::string state_owner(const Model& model, int i);
 
 /// Lays out the state, computes reference lengths and event counts. Throws std::invalid_argument
 /// on an inconsistent model (the case loader reports user errors before this).

@@ -82,6 +82,7 @@ class OdeSystem {
   long rhs_count(model::Part part) const;
   /// Which state's rate was non-finite in the last failed evaluation (empty if none).
   std::string non_finite_description() const;
+  int non_finite_state() const { return non_finite_state_; }  // -1 if none
 
  private:
   const model::Model& model_;
@@ -98,6 +99,8 @@ struct Advance {
   double event_t = 0;               // located event time (Status::Root) [s]
   std::vector<int> root_dirs;       // per root: 0, +1 rising, -1 falling (Status::Root)
   std::string message;              // cause of failure
+  int failure_state = -1;           // state most involved in a failure: the non-finite one, else
+                                    // the largest weighted local error estimate (-1: unknown)
 };
 
 class Integrator {

@@ -34,6 +34,8 @@ struct RunResult {
   bool ok = true;
   double t_reached_s = 0;
   std::string failure;          // cause, when !ok
+  std::string failure_element;  // body or wheel contact most involved (empty if not known)
+  std::string failure_state;    // its state, e.g. "car1.rail4.left.rate(roll_rad)"
   SolverStats stats;
   std::vector<model::EventRecord> events;
   std::vector<Derailment> derailments;   // first crossing of each criterion by each wheel, in time order

@@ -1,0 +1,30 @@
+# A run that fails in the integrator names the element involved: exit code 1, summary.json with
+# failure.element (a body of the model: its channels are in the time series) and failure.state
+# (one of that element's states). The case: 5-mm shake of car 1 of a train with ARKODE's default
+# limit of 7 error-test failures per step, which fails at t = 3.99 s (tests/railway/test_train.cpp).
+# Usage: cmake -DEXE=... -DCASE=... -DOUT=... -P check_failure_element.cmake
+execute_process(COMMAND ${EXE} run ${CASE} -o ${OUT} --set excitation.sine.start=tapered
+                        --set train.excited_cars=[1] --set excitation.sine.frequency_hz=2
+                        --set excitation.sine.amplitude_mm=5 --set time.end_s=7.5
+                        --set solver.max_error_test_failures=7
+                RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
+if(NOT rc EQUAL 1)
+  message(FATAL_ERROR "expected exit code 1 (run failed), got ${rc}: ${err}")
+endif()
+file(READ ${OUT}/summary.json s)
+string(JSON status GET "${s}" status)
+string(JSON element GET "${s}" failure element)
+string(JSON state GET "${s}" failure state)
+if(NOT status STREQUAL "failed" OR element STREQUAL "")
+  message(FATAL_ERROR "summary.json: status=${status} element=${element}")
+endif()
+string(FIND "${state}" "${element}." pos)
+if(NOT pos EQUAL 0)
+  message(FATAL_ERROR "state '${state}' does not belong to element '${element}'")
+endif()
+file(STRINGS ${OUT}/timeseries.csv header LIMIT_COUNT 1)
+string(FIND "${header}" ",${element}." found)
+if(found EQUAL -1)
+  message(FATAL_ERROR "element '${element}' is not a body of the model (no channel in timeseries.csv)")
+endif()
+message(STATUS "failure names ${element} (${state})")
