@@ -1,4 +1,5 @@
 // Event-driven elements: root functions at breakpoints and window edges, and the mode switches.
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -118,6 +119,41 @@ Vec2 wheel_rail_displacement(const DerailmentMonitor& d, const Workspace& ws) {
   const Vec3 pw = ws.p_W[d.wheel.body] + ws.R_WB[d.wheel.body] * d.wheel.p_B;
   const Vec3 pr = ws.p_W[d.rail.body] + ws.R_WB[d.rail.body] * d.rail.p_B;
   return {pw.y() - pr.y() - d.lateral_ref_m, pw.z() - pr.z() - d.vertical_ref_m};
+}
+
+std::vector<EventRecord> settle_coupler_modes(const Model& m, Modes& modes, double t, const double* y,
+                                              Workspace& ws) {
+  std::vector<EventRecord> switched;
+  if (m.couplers.empty()) return switched;
+  compute_kinematics(m, modes, t, y, ws);
+  for (size_t k = 0; k < m.couplers.size(); ++k)
+    for (int pass = 0; pass < 10; ++pass) {
+      const CouplerState st = solve_coupler(m, modes, static_cast<int>(k), ws);
+      bool changed = false;
+      for (int side = 0; side < 2; ++side) {
+        const BufferLaw& law = side == 0 ? m.couplers[k].buffer_1 : m.couplers[k].buffer_2;
+        const double s = side == 0 ? st.stroke_1_m : st.stroke_2_m;
+        int& seg = modes.cp_segment[2 * k + side];
+        const int n_seg = static_cast<int>(law.stroke_m.size()) - 1;
+        const bool below = seg > 0 && s < law.stroke_m[seg] - kSwitchHysteresis_m;
+        const bool above = seg + 1 < n_seg && s > law.stroke_m[seg + 1] + kSwitchHysteresis_m;
+        if (!below && !above) continue;
+        const int before = seg;
+        seg = law_segment(law.stroke_m, s);
+        // Mask the roots passed so that they report the new side (as after a crossing).
+        const int r0 = m.cp_root_offset[k] + (side == 0 ? 0 : static_cast<int>(m.couplers[k].buffer_1.stroke_m.size()) - 2);
+        for (int i = std::min(before, seg) + 1; i <= std::max(before, seg); ++i) modes.root_mask_dir[r0 + i - 1] = above ? 1 : -1;
+        EventRecord ev;
+        ev.t_s = t;
+        ev.element = m.couplers[k].name + (side == 0 ? ".buffer_1" : ".buffer_2");
+        ev.what = "stroke moved past a breakpoint when the other buffer switched: segment " + std::to_string(before) +
+                  " -> " + std::to_string(seg);
+        switched.push_back(ev);
+        changed = true;
+      }
+      if (!changed) break;
+    }
+  return switched;
 }
 
 EventRecord apply_root(const Model& m, Modes& modes, int root, int direction, double t) {

@@ -21,6 +21,7 @@ RunResult simulate(const model::Model& model, const SolverOptions& solver, const
   RunResult res;
   const auto wall0 = std::chrono::steady_clock::now();
   OdeSystem sys(model);
+  model::Workspace settle_ws(model);  // coupler modes after events
   std::vector<double> y = y0;
   double t = opts.t_start_s;
   sys.modes() = model::modes_from_state(model, t, y.data(), sys.workspace());
@@ -65,6 +66,10 @@ RunResult simulate(const model::Model& model, const SolverOptions& solver, const
           res.events.push_back(ev);
           if (observer) observer->event(ev);
           record_derailment(res, ev);
+        }
+        for (const model::EventRecord& ev : model::settle_coupler_modes(model, sys.modes(), t, y.data(), settle_ws)) {
+          res.events.push_back(ev);
+          if (observer) observer->event(ev);
         }
         arm_phase();
         integrator->restart(t, y.data());

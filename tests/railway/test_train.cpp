@@ -90,3 +90,44 @@ TEST(Train, SmallPartialExcitationWithCouplersAtTheirKinkRunsToTheEnd) {
   EXPECT_NEAR(res.t_reached_s, 7.5, 1e-9);
   EXPECT_FALSE(res.derailed());
 }
+
+// When one buffer of a coupler switches segment, the other's stroke can jump past its own
+// breakpoint without a root crossing (the strokes depend on both segments). The solver must then
+// move it too: at every output sample each buffer's segment holds its stroke (within the 1-nm
+// switch hysteresis). Before the fix, joint1's buffer_2 stayed on its compression branch in
+// extension from t = 1.0835 s on, and the derailment came 8.3 ms earlier than with the central
+// difference.
+TEST(Train, CouplerBufferSegmentsStayConsistentWithTheirStrokes) {
+  const io::Case c = io::load_case(std::string(QUAKERAIL_SOURCE_DIR) + "/cases/three_car_car1_only_0p5Hz_520mm.yaml",
+                                   {"time.end_s=1.2", "time.output_dt_s=0.005"});
+  struct Checker : solve::Observer {
+    const model::Model* m = nullptr;
+    model::Workspace* ws = nullptr;
+    int samples = 0, inconsistent = 0;
+    void sample(double t, const double* y, const model::Modes& modes) override {
+      model::compute_kinematics(*m, modes, t, y, *ws);
+      for (size_t k = 0; k < m->couplers.size(); ++k) {
+        const auto st = model::solve_coupler(*m, modes, static_cast<int>(k), *ws);
+        for (int side = 0; side < 2; ++side) {
+          const auto& pts = side == 0 ? m->couplers[k].buffer_1.stroke_m : m->couplers[k].buffer_2.stroke_m;
+          const double s = side == 0 ? st.stroke_1_m : st.stroke_2_m;
+          const int seg = modes.cp_segment[2 * k + side];
+          if (s < pts[seg] - 1e-8 || s > pts[seg + 1] + 1e-8) ++inconsistent;
+        }
+      }
+      ++samples;
+    }
+  } check;
+  model::Workspace ws(c.model);
+  check.m = &c.model;
+  check.ws = &ws;
+  std::vector<double> y = model::reference_state(c.model);
+  ASSERT_TRUE(solve::solve_static_equilibrium(c.model, 0.0, y).converged);
+  const auto res = solve::simulate(c.model, c.solver, c.run, y, &check);
+  ASSERT_TRUE(res.ok) << res.failure;
+  int buffer_events = 0;
+  for (const auto& ev : res.events) buffer_events += ev.element.find(".buffer_") != std::string::npos;
+  EXPECT_GE(buffer_events, 8);  // both joints' buffers leave and re-enter extension
+  EXPECT_GT(check.samples, 200);
+  EXPECT_EQ(check.inconsistent, 0);
+}

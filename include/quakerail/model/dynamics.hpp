@@ -104,6 +104,13 @@ Vec2 wheel_rail_displacement(const DerailmentMonitor& mon, const Workspace& ws);
 /// root until its sign changes. Returns a description for the event log.
 EventRecord apply_root(const Model& model, Modes& modes, int root, int direction, double t);
 
+/// After events: a coupler's strokes depend on both buffers' segments, so when one buffer switches
+/// the other's stroke can jump past its own breakpoint with no root crossing to report it. Moves
+/// every buffer whose stroke at (t, y) lies outside its segment (beyond the switch hysteresis)
+/// to the segment of its stroke, repeated until consistent; returns one record per switch.
+std::vector<EventRecord> settle_coupler_modes(const Model& model, Modes& modes, double t, const double* y,
+                                              Workspace& ws);
+
 /// Solves buffer strokes and bar force of coupler k for the current kinematics (ws) and modes.
 CouplerState solve_coupler(const Model& model, const Modes& modes, int k, const Workspace& ws);
 
