@@ -2,13 +2,11 @@
 // full RHS, implicit part, coloured finite-difference Jacobian, and KLU refactorisation of
 // the Newton matrix I - gamma J on the fixed sparse pattern.
 #include <benchmark/benchmark.h>
-#include <nvector/nvector_serial.h>
-#include <sunlinsol/sunlinsol_klu.h>
-#include <sunmatrix/sunmatrix_sparse.h>
 
 #include <algorithm>
 #include <cmath>
 
+#include "klu_newton_matrix.hpp"
 #include "quakerail/solve/jacobian.hpp"
 
 using namespace quakerail;
@@ -88,38 +86,19 @@ void BM_JacobianColouredFD(benchmark::State& state) {
 // Newton matrix I - gamma J with a fresh Jacobian, then KLU numeric refactorisation.
 void BM_JacobianPlusKluRefactor(benchmark::State& state) {
   const model::Model m = chain(static_cast<int>(state.range(0)));
-  const int n = m.n_state();
   solve::OdeSystem sys(m);
   solve::ColouredJacobian jac(m, model::Part::Implicit);
-  const auto& p = jac.pattern();
   const auto y = perturbed_state(m);
-  std::vector<double> f0(n);
+  std::vector<double> f0(m.n_state()), J(jac.pattern().nnz());
   sys.rhs(model::Part::Implicit, 0.0, y.data(), f0.data());
-  SUNContext ctx;
-  SUNContext_Create(nullptr, &ctx);
-  N_Vector v = N_VNew_Serial(n, ctx);
-  SUNMatrix A = SUNSparseMatrix(n, n, p.nnz(), CSR_MAT, ctx);
-  std::copy(p.row_ptr.begin(), p.row_ptr.end(), SUNSparseMatrix_IndexPointers(A));
-  std::copy(p.col.begin(), p.col.end(), SUNSparseMatrix_IndexValues(A));
-  SUNLinearSolver ls = SUNLinSol_KLU(v, A, ctx);
-  SUNLinSolInitialize(ls);
+  KluNewtonMatrix newton(jac.pattern(), false);
   const double gamma = 1e-3;
-  auto form = [&] {
-    double* a = SUNSparseMatrix_Data(A);
-    jac.evaluate(sys, 0.0, y.data(), f0.data(), a);
-    for (int r = 0; r < n; ++r)
-      for (long k = p.row_ptr[r]; k < p.row_ptr[r + 1]; ++k) a[k] = (p.col[k] == r ? 1.0 : 0.0) - gamma * a[k];
-  };
-  form();
-  SUNLinSolSetup(ls, A);  // first call: symbolic + numeric factorisation
+  jac.evaluate(sys, 0.0, y.data(), f0.data(), J.data());
+  newton.refactor(J, gamma);  // first call: symbolic + numeric factorisation
   for (auto _ : state) {
-    form();
-    SUNLinSolSetup(ls, A);  // later calls: numeric refactorisation on the same pattern
+    jac.evaluate(sys, 0.0, y.data(), f0.data(), J.data());
+    newton.refactor(J, gamma);  // later calls: numeric refactorisation on the same pattern
   }
-  SUNLinSolFree(ls);
-  SUNMatDestroy(A);
-  N_VDestroy(v);
-  SUNContext_Free(&ctx);
 }
 
 }  // namespace

@@ -2,13 +2,11 @@
 // right-hand side, its implicit part, the coloured finite-difference Jacobian, and the Jacobian
 // with the Newton matrix and its KLU refactorisation (as the ImEx integrator does it).
 #include <benchmark/benchmark.h>
-#include <nvector/nvector_serial.h>
-#include <sunlinsol/sunlinsol_klu.h>
-#include <sunmatrix/sunmatrix_sparse.h>
 
 #include <algorithm>
 #include <cmath>
 
+#include "klu_newton_matrix.hpp"
 #include "quakerail/io/case_file.hpp"
 #include "quakerail/solve/jacobian.hpp"
 
@@ -77,40 +75,20 @@ void BM_VehicleJacobian(benchmark::State& state, const std::string& name, bool r
 // refactorisation with the integrator's AMD ordering.
 void BM_VehicleJacobianPlusKlu(benchmark::State& state, const std::string& name) {
   const Settled s = settled(name);
-  const int n = s.c.model.n_state();
   solve::OdeSystem sys(s.c.model);
   solve::ColouredJacobian jac(s.c.model, model::Part::Implicit);
-  const auto& p = jac.pattern();
-  std::vector<double> f0(n), values(p.nnz());
+  std::vector<double> f0(s.c.model.n_state()), J(jac.pattern().nnz());
   sys.rhs(model::Part::Implicit, 0.1, s.y.data(), f0.data());
-  SUNContext ctx;
-  SUNContext_Create(nullptr, &ctx);
-  N_Vector v = N_VNew_Serial(n, ctx);
-  SUNMatrix A = SUNSparseMatrix(n, n, p.nnz(), CSR_MAT, ctx);
-  std::copy(p.row_ptr.begin(), p.row_ptr.end(), SUNSparseMatrix_IndexPointers(A));
-  std::copy(p.col.begin(), p.col.end(), SUNSparseMatrix_IndexValues(A));
-  SUNLinearSolver ls = SUNLinSol_KLU(v, A, ctx);
-  SUNLinSol_KLUSetOrdering(ls, 0);
-  SUNLinSolInitialize(ls);
+  KluNewtonMatrix newton(jac.pattern(), true);
   const double gamma = 2e-3;  // h * diagonal coefficient at a typical 8 ms step
-  auto form = [&] {
-    jac.evaluate(sys, 0.1, s.y.data(), f0.data(), values.data());
-    double* a = SUNSparseMatrix_Data(A);
-    for (int r = 0; r < n; ++r)
-      for (long k = p.row_ptr[r]; k < p.row_ptr[r + 1]; ++k) a[k] = (p.col[k] == r ? 1.0 : 0.0) - gamma * values[k];
-  };
-  form();
-  SUNLinSolSetup(ls, A);  // first call: symbolic + numeric factorisation
+  jac.evaluate(sys, 0.1, s.y.data(), f0.data(), J.data());
+  newton.refactor(J, gamma);  // first call: symbolic + numeric factorisation
   for (auto _ : state) {
-    form();
-    SUNLinSolSetup(ls, A);  // later calls: numeric refactorisation on the same pattern
+    jac.evaluate(sys, 0.1, s.y.data(), f0.data(), J.data());
+    newton.refactor(J, gamma);  // later calls: numeric refactorisation on the same pattern
   }
-  state.counters["states"] = n;
-  state.counters["nnz"] = static_cast<double>(p.nnz());
-  SUNLinSolFree(ls);
-  SUNMatDestroy(A);
-  N_VDestroy(v);
-  SUNContext_Free(&ctx);
+  state.counters["states"] = s.c.model.n_state();
+  state.counters["nnz"] = static_cast<double>(jac.pattern().nnz());
 }
 
 }  // namespace
