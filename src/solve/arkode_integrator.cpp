@@ -189,8 +189,21 @@ int ArkodeIntegrator::linsys(double t, N_Vector y, N_Vector, SUNMatrix A, SUNMat
                              int* jcur, double gamma, void* ud, N_Vector tmp1, N_Vector, N_Vector) {
   auto* self = static_cast<ArkodeIntegrator*>(ud);
   try {
-    if (!jok || !self->have_jac_) {
+    long step = 0;
+    ARKStepGetNumSteps(self->mem_, &step);
+    // A retry of the step whose failed attempt evaluated the last Jacobian asks for a new one at an
+    // earlier stage time of the same step: re-use it once (claimed current, so that a failure cuts
+    // the step rather than asking again).
+    const bool retry = !jok && self->have_jac_ && self->opt_.jacobian_reuse_on_retry &&
+                       step == self->jacobian_step_ && t < self->jacobian_t_ && !self->jacobian_reused_;
+    if (retry) {
+      self->jacobian_reused_ = true;
+      *jcur = SUNTRUE;
+    } else if (!jok || !self->have_jac_) {
       // New Jacobian of the implicit part at (t, y).
+      self->jacobian_step_ = step;
+      self->jacobian_t_ = t;
+      self->jacobian_reused_ = false;
       double* f0 = N_VGetArrayPointer(tmp1);
       self->sys_.rhs(self->implicit_part_, t, N_VGetArrayPointer(y), f0);
       const bool ok = self->jacobian_->evaluate(self->sys_, t, N_VGetArrayPointer(y), f0,

@@ -64,6 +64,11 @@ class ArkodeIntegrator final : public Integrator {
   std::vector<long> diagonal_;      // CSR position of each diagonal entry
   bool have_jac_ = false;
   long jacobian_evals_ = 0;
+  // Where the last Jacobian was evaluated (ARKODE step count and stage time) and whether a retry
+  // of that step already re-used it (opt_.jacobian_reuse_on_retry).
+  long jacobian_step_ = -1;
+  double jacobian_t_ = 0;
+  bool jacobian_reused_ = false;
 };
 
 }  // namespace quakerail::solve

@@ -508,3 +508,28 @@ TEST(SingleCar, DerailmentConvergesWithTolerance) {
   }
   std::printf("  wheels at the criterion: %zu (rtol 1e-4), %zu (rtol 1e-5)\n", a.r.derailments.size(), b.r.derailments.size());
 }
+
+// 7. Re-using the Jacobian of a failed attempt when ARKODE retries the step (docs/solvers.md)
+// saves Jacobians without moving the derailment: oracle, the same run at tight tolerances.
+TEST(SingleCar, JacobianReuseOnRetrySavesJacobiansAndKeepsTheDerailment) {
+  const std::vector<std::string> base = {"excitation.sine.amplitude_mm=600", "time.end_s=0.9",
+                                         "derailment.stop_at_first=true"};
+  const CarRun fresh = run_car(base_case(), base + std::vector<std::string>{"solver.jacobian_reuse_on_retry=false"},
+                               &default_settled_state());
+  const CarRun reuse = run_car(base_case(), base + std::vector<std::string>{"solver.jacobian_reuse_on_retry=true"},
+                               &default_settled_state());
+  const CarRun tight = run_car(base_case(), base + std::vector<std::string>{"solver.rtol=1e-6", "solver.atol_position_m=1e-8",
+                                                                      "solver.atol_velocity_mps=1e-6", "solver.atol_internal=1e-9"},
+                               &default_settled_state());
+  ASSERT_TRUE(fresh.r.derailed());
+  ASSERT_TRUE(reuse.r.derailed());
+  ASSERT_TRUE(tight.r.derailed());
+  const double t_fresh = fresh.r.derailments.front().t_s, t_reuse = reuse.r.derailments.front().t_s,
+               t_ref = tight.r.derailments.front().t_s;
+  std::printf("  Jacobians %ld -> %ld (steps %ld -> %ld); derailment %.5f / %.5f s, reference %.5f s\n",
+              fresh.r.stats.jacobian_evals, reuse.r.stats.jacobian_evals, fresh.r.stats.steps, reuse.r.stats.steps,
+              t_fresh, t_reuse, t_ref);
+  EXPECT_LT(reuse.r.stats.jacobian_evals, fresh.r.stats.jacobian_evals);
+  EXPECT_NEAR(t_reuse, t_ref, 2e-3);
+  EXPECT_NEAR(t_fresh, t_ref, 2e-3);
+}

@@ -130,7 +130,11 @@ TEST(WheelRailContact, InclineSticksBelowMuAndSlidesAboveAtTheCoulombAcceleratio
     solve::RunOptions ro;
     ro.t_end_s = tan_theta < mu ? 10.0 : 2.0;
     ro.output_dt_s = 0.05;
-    const auto res = solve::simulate(w.m, solve::SolverOptions{}, ro, y0, &track);
+    // Positions to 1e-9 m, so that the integration error stays well below the 1e-8 m drift bound.
+    solve::SolverOptions so;
+    so.atol_position_m = 1e-9;
+    so.atol_velocity_mps = 1e-7;
+    const auto res = solve::simulate(w.m, so, ro, y0, &track);
     ASSERT_TRUE(res.ok) << res.failure;
     const double x0 = track.x.front().second;
     if (tan_theta < mu) {

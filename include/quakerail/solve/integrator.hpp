@@ -30,15 +30,20 @@ struct SolverOptions {
   std::string dirk_table = "ARK436L2SA";  // DIRK half of an ARK pair, or SDIRK_5_3_4
   std::string erk_table = "DORMAND_PRINCE_7_4_5";  // ARKODE ERK table name without ARKODE_
   int jacobian_max_age_steps = 20;    // ARKODE msbj: steps between Jacobian re-evaluations
+  // After a Newton failure with a fresh Jacobian ARKODE cuts the step and asks for another one,
+  // at nearly the same point (same step start, smaller stage times): keep the one just evaluated,
+  // once per step (a second failure gets a new one).
+  bool jacobian_reuse_on_retry = true;
   // Error-test failures allowed in one step before the run fails (ARKODE's default is 7). A train
   // at rest has its coupler buffers at their kink (zero stroke); there 7 step reductions after a
   // mode switch were not always enough (5-mm runs of cases/studies/fig13_three_car.yaml failed).
   int max_error_test_failures = 20;
-  // Newton iteration (imex, dirk). ARKODE's defaults are kept: on the single car, 8 iterations or
-  // the cutoff-order predictor (3) are 1.5-2x faster but the global error grows 3-6x at the same
-  // tolerances (docs/solvers.md), so they are opt-in.
-  int max_nonlinear_iters = 0;        // per stage solve; 0 = ARKODE default (3)
-  int predictor = -1;                 // ARKODE predictor method 0-5; -1 = ARKODE default (0, trivial)
+  // Newton iteration (imex, dirk). Not ARKODE's defaults (3 iterations, trivial predictor): with
+  // 6 iterations, the cutoff-order predictor (3) and the Jacobian re-use above, ImEx reaches the
+  // same accuracy in 1.2-1.7x less time on the single car and the three-car train
+  // (work-precision comparisons in docs/solvers.md).
+  int max_nonlinear_iters = 6;        // per stage solve; 0 = ARKODE default (3)
+  int predictor = 3;                  // ARKODE predictor method 0-5; -1 = ARKODE default (0, trivial)
   // imex, dirk: take each implicit stage derivative from the Newton solution instead of a new
   // evaluation of the implicit part (ARKStepSetDeduceImplicitRhs; docs/solvers.md).
   bool deduce_implicit_rhs = false;
