@@ -33,14 +33,16 @@ RUNS = [
     ("three_car_in_phase_1Hz", "cases/three_car_in_phase_1Hz.yaml", []),
 ]
 
-# The comparisons of issue 7: ImEx against the central difference (and variants) on both cases.
+# The comparisons of issue 7: ImEx against the central difference (and variants) on both cases;
+# the second imex variant of the single car is ImEx with ARKODE's own Newton settings.
 # (name, case, schemes, levels, reference rtol)
 COMPARES = [
     ("single_car_520mm", "cases/single_car_sine_0p5Hz_520mm.yaml",
-     "imex,imex:deduce_implicit_rhs=true,imex:imex_table=ARK548L2SA,cd", 3, 1e-9),
+     "cd,imex,imex:max_nonlinear_iters=0:predictor=-1:jacobian_reuse_on_retry=false,imex:imex_table=ARK548L2SA",
+     3, 1e-9),
     # At rtol 1e-8 the three-car reference run failed (Newton convergence, step size collapse at
     # 6.68 s, after the derailment); 1e-7 is used.
-    ("three_car_car1_only_520mm", "cases/three_car_car1_only_0p5Hz_520mm.yaml", "imex,cd", 3, 1e-7),
+    ("three_car_car1_only_520mm", "cases/three_car_car1_only_0p5Hz_520mm.yaml", "cd,imex", 3, 1e-7),
 ]
 
 
