@@ -5,6 +5,10 @@
 //   q_{n+1}   = q_n + h_n map(q_n) v_{n+1/2}
 // Internal states advance by forward Euler. Events are found by a sign change of the root
 // functions between steps and located by linear interpolation; the mode flips at the step end.
+// The stable step depends on the contact state (flange contact under load stiffens the system:
+// on the single car at 2 Hz / 125 mm it fell from 0.156 to 0.096 ms), so unless a fixed step is
+// given it is estimated again when a contact zone's normal force grows by a quarter (plus 2 kN)
+// since the last estimate, and every 2000 steps, and the step follows safety x the estimate.
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -18,13 +22,79 @@ namespace quakerail::solve {
 
 using model::Part;
 
+namespace {
+
+// Re-estimation of the stable step: a contact zone's normal force above kForceGrowth times its
+// value at the last estimate plus kForceFloor_N, or kRecheckSteps steps since then.
+constexpr double kForceGrowth = 1.25;
+constexpr double kForceFloor_N = 2000.0;
+constexpr long kRecheckSteps = 2000;
+
+// Spectral radius of a square matrix with (nearly) real, non-negative dominant eigenvalue, by
+// power iteration in preallocated vectors.
+double spectral_radius(const Eigen::MatrixXd& A, Eigen::VectorXd& x, Eigen::VectorXd& z) {
+  if (A.rows() == 0) return 0;
+  x.setLinSpaced(A.rows(), 1.0, 2.0);
+  double lambda = 0;
+  for (int it = 0; it < 500; ++it) {
+    z.noalias() = A * x;
+    const double nz = z.norm();
+    if (nz == 0) return 0;
+    lambda = nz / x.norm();
+    x = z / nz;
+  }
+  return lambda;
+}
+
+}  // namespace
+
+// Stable-step estimate with its Jacobian and matrices allocated once.
+class StableStepEstimator {
+ public:
+  explicit StableStepEstimator(const model::Model& m)
+      : m_(m), jac_(m, Part::All), f0_(m.n_state()), values_(jac_.pattern().nnz()),
+        G_(Eigen::MatrixXd::Zero(m.nq, m.nv)), Dq_(Eigen::MatrixXd::Zero(m.nv, m.nq)),
+        Dv_(Eigen::MatrixXd::Zero(m.nv, m.nv)), K_(m.nv, m.nv), C_(m.nv, m.nv), x_(m.nv), z_(m.nv) {}
+
+  double estimate(OdeSystem& sys, double t, const double* y) {
+    const SparsePattern& p = jac_.pattern();
+    sys.rhs(Part::All, t, y, f0_.data());
+    jac_.evaluate(sys, t, y, f0_.data(), values_.data());
+    // Blocks of J = [[0, G], [Dq, Dv]]: stiffness K = -Dq G and damping C = -Dv.
+    for (int r = 0; r < p.n; ++r)
+      for (long k = p.row_ptr[r]; k < p.row_ptr[r + 1]; ++k) {
+        const long c = p.col[k];
+        if (r < m_.nq && c >= m_.nq && c < m_.nq + m_.nv) G_(r, c - m_.nq) = values_[k];
+        if (r >= m_.nq && r < m_.nq + m_.nv && c < m_.nq) Dq_(r - m_.nq, c) = values_[k];
+        if (r >= m_.nq && r < m_.nq + m_.nv && c >= m_.nq && c < m_.nq + m_.nv) Dv_(r - m_.nq, c - m_.nq) = values_[k];
+      }
+    K_.noalias() = -Dq_ * G_;
+    C_ = -Dv_;
+    const double w2 = spectral_radius(K_, x_, z_);
+    const double c = spectral_radius(C_, x_, z_);
+    if (w2 <= 0) return c > 0 ? 2.0 / c : 1e-3;
+    const double w = std::sqrt(w2);
+    const double xi = c / (2.0 * w);
+    return 2.0 / w * (std::sqrt(1.0 + xi * xi) - xi);
+  }
+
+ private:
+  const model::Model& m_;
+  ColouredJacobian jac_;
+  std::vector<double> f0_, values_;
+  Eigen::MatrixXd G_, Dq_, Dv_, K_, C_;
+  Eigen::VectorXd x_, z_;
+};
+
 class CentralDifference final : public Integrator {
  public:
   CentralDifference(OdeSystem& sys, const SolverOptions& opt, double t0, const double* y0)
       : sys_(sys), n_(sys.size()), y_(y0, y0 + n_), ydot_(n_), qdot_(n_), g_old_(sys.n_roots()),
-        g_new_(sys.n_roots()) {
-    stable_ = central_difference_stable_step(sys, t0, y0);
-    h_ = opt.cd_step_s > 0 ? opt.cd_step_s : opt.cd_safety * stable_;
+        g_new_(sys.n_roots()), estimator_(sys.model()), safety_(opt.cd_safety),
+        follow_stable_step_(opt.cd_step_s <= 0) {
+    stable_ = stable_min_ = estimator_.estimate(sys, t0, y0);
+    h_ = follow_stable_step_ ? safety_ * stable_ : opt.cd_step_s;
+    for (const auto& r : sys.workspace().wc_result) zone_force_ref_.resize(zone_force_ref_.size() + r.zone.size(), -1.0);
     t_ = t0;
     sys_.roots(t_, y_.data(), g_old_.data());
   }
@@ -46,7 +116,7 @@ class CentralDifference final : public Integrator {
     const double target = std::min(t_out, t_stop);
     const auto& m = sys_.model();
     while (t_ < target) {
-      const double h = std::min(h_, target - t_);
+      double h = std::min(h_, target - t_);
       // a_n from the state with the lagging half-step velocity.
       if (!sys_.rhs(Part::All, t_, y_.data(), ydot_.data())) {
         r.status = Advance::Status::Failed;
@@ -55,6 +125,15 @@ class CentralDifference final : public Integrator {
         r.t = t_;
         std::copy(y_.begin(), y_.end(), y);
         return r;
+      }
+      if (follow_stable_step_ && contact_stiffened()) {
+        remember_zone_forces();
+        const double stable = estimator_.estimate(sys_, t_, y_.data());  // a_n stays in ydot_
+        stable_min_ = std::min(stable_min_, stable);
+        h_ = safety_ * stable;
+        h = std::min(h_, target - t_);
+        ++estimates_;
+        last_estimate_step_ = steps_;
       }
       const double hv = h_prev_ == 0 ? 0.5 * h : 0.5 * (h_prev_ + h);
       for (int i = m.nq; i < m.nq + m.nv; ++i) y_[i] += hv * ydot_[i];
@@ -99,6 +178,8 @@ class CentralDifference final : public Integrator {
     s.steps = steps_;
     s.rhs_explicit = sys_.rhs_count(Part::All);
     s.stable_step_s = stable_;
+    s.stable_step_min_s = stable_min_;
+    s.stable_step_estimates = estimates_;
     s.restarts = restarts_;
     return s;
   }
@@ -111,11 +192,37 @@ class CentralDifference final : public Integrator {
     for (int i = m.nq; i < m.nq + m.nv; ++i) y[i] += 0.5 * h_prev_ * ydot_[i];
   }
 
+  // True when a contact zone's normal force (from the RHS just evaluated) grew past its reference
+  // or the last estimate is kRecheckSteps old; the first call only records the forces.
+  bool contact_stiffened() {
+    if (!have_zone_forces_) {
+      remember_zone_forces();
+      have_zone_forces_ = true;
+      return false;
+    }
+    if (steps_ - last_estimate_step_ >= kRecheckSteps) return true;
+    std::size_t i = 0;
+    for (const auto& r : sys_.workspace().wc_result)
+      for (const auto& z : r.zone)
+        if (z.normal_force > kForceGrowth * zone_force_ref_[i++] + kForceFloor_N) return true;
+    return false;
+  }
+  void remember_zone_forces() {
+    std::size_t i = 0;
+    for (const auto& r : sys_.workspace().wc_result)
+      for (const auto& z : r.zone) zone_force_ref_[i++] = z.normal_force;
+  }
+
   OdeSystem& sys_;
   int n_;
   std::vector<double> y_, ydot_, qdot_, g_old_, g_new_;
-  double t_ = 0, h_ = 0, h_prev_ = 0, stable_ = 0;
-  long steps_ = 0, restarts_ = 0;
+  StableStepEstimator estimator_;
+  double safety_ = 0.9;
+  bool follow_stable_step_ = true;    // false: the fixed step cd_step_s
+  std::vector<double> zone_force_ref_;  // zone normal forces at the last estimate [N]
+  bool have_zone_forces_ = false;
+  double t_ = 0, h_ = 0, h_prev_ = 0, stable_ = 0, stable_min_ = 0;
+  long steps_ = 0, restarts_ = 0, estimates_ = 0, last_estimate_step_ = 0;
 };
 
 std::unique_ptr<Integrator> make_central_difference(OdeSystem& sys, const SolverOptions& opt,
@@ -123,45 +230,9 @@ std::unique_ptr<Integrator> make_central_difference(OdeSystem& sys, const Solver
   return std::make_unique<CentralDifference>(sys, opt, t0, y0);
 }
 
-// Spectral radius of a square matrix with (nearly) real, non-negative dominant eigenvalue.
-static double spectral_radius(const Eigen::MatrixXd& A) {
-  if (A.rows() == 0) return 0;
-  Eigen::VectorXd x = Eigen::VectorXd::Ones(A.rows()) + Eigen::VectorXd::LinSpaced(A.rows(), 0, 1);
-  double lambda = 0;
-  for (int it = 0; it < 500; ++it) {
-    const Eigen::VectorXd z = A * x;
-    const double nz = z.norm();
-    if (nz == 0) return 0;
-    lambda = nz / x.norm();
-    x = z / nz;
-  }
-  return lambda;
-}
-
 double central_difference_stable_step(OdeSystem& sys, double t, const double* y) {
-  const auto& m = sys.model();
-  ColouredJacobian jac(m, Part::All);
-  const SparsePattern& p = jac.pattern();
-  std::vector<double> f0(m.n_state()), values(p.nnz());
-  sys.rhs(Part::All, t, y, f0.data());
-  jac.evaluate(sys, t, y, f0.data(), values.data());
-
-  // Blocks of J = [[0, G], [Dq, Dv]]: stiffness K = -Dq G and damping C = -Dv.
-  Eigen::MatrixXd G = Eigen::MatrixXd::Zero(m.nq, m.nv), Dq = Eigen::MatrixXd::Zero(m.nv, m.nq),
-                  Dv = Eigen::MatrixXd::Zero(m.nv, m.nv);
-  for (int r = 0; r < p.n; ++r)
-    for (long k = p.row_ptr[r]; k < p.row_ptr[r + 1]; ++k) {
-      const long c = p.col[k];
-      if (r < m.nq && c >= m.nq && c < m.nq + m.nv) G(r, c - m.nq) = values[k];
-      if (r >= m.nq && r < m.nq + m.nv && c < m.nq) Dq(r - m.nq, c) = values[k];
-      if (r >= m.nq && r < m.nq + m.nv && c >= m.nq && c < m.nq + m.nv) Dv(r - m.nq, c - m.nq) = values[k];
-    }
-  const double w2 = spectral_radius(-Dq * G);
-  const double c = spectral_radius(-Dv);
-  if (w2 <= 0) return c > 0 ? 2.0 / c : 1e-3;
-  const double w = std::sqrt(w2);
-  const double xi = c / (2.0 * w);
-  return 2.0 / w * (std::sqrt(1.0 + xi * xi) - xi);
+  StableStepEstimator e(sys.model());
+  return e.estimate(sys, t, y);
 }
 
 }  // namespace quakerail::solve

@@ -533,3 +533,28 @@ TEST(SingleCar, JacobianReuseOnRetrySavesJacobiansAndKeepsTheDerailment) {
   EXPECT_NEAR(t_reuse, t_ref, 2e-3);
   EXPECT_NEAR(t_fresh, t_ref, 2e-3);
 }
+
+// 8. The central difference's stable step falls when a wheel goes into flange contact under
+// load (0.156 -> 0.096 ms on this run); with the step fixed at 0.9 x the initial estimate the
+// run went unstable at 0.74 s and reported a derailment that neither ImEx nor the central
+// difference at half the step sees. Oracle: the ImEx run of the same case.
+TEST(SingleCar, CentralDifferenceFollowsTheStableStepThroughFlangeContact) {
+  const std::vector<std::string> base = {"excitation.sine.start=tapered", "excitation.sine.frequency_hz=2",
+                                         "excitation.sine.amplitude_mm=125", "time.end_s=1.0"};
+  const CarRun cd = run_car(base_case(), base + std::vector<std::string>{"solver.scheme=cd"}, &default_settled_state());
+  const CarRun imex = run_car(base_case(), base, &default_settled_state());
+  std::printf("  stable step %.3e s at the start, %.3e s smallest (%ld estimates); derailed: cd %d, imex %d\n",
+              cd.r.stats.stable_step_s, cd.r.stats.stable_step_min_s, cd.r.stats.stable_step_estimates,
+              cd.r.derailed(), imex.r.derailed());
+  EXPECT_FALSE(imex.r.derailed());
+  EXPECT_FALSE(cd.r.derailed());
+  EXPECT_LT(cd.r.stats.stable_step_min_s, 0.8 * cd.r.stats.stable_step_s);
+  EXPECT_GT(cd.r.stats.stable_step_estimates, 0);
+  // Both follow the same motion: the wheel/rail lateral displacements agree to a millimetre.
+  double worst = 0;
+  const std::size_t n = std::min(cd.s.size(), imex.s.size());
+  for (std::size_t i = 0; i < n; ++i)
+    for (int k = 0; k < 8; ++k) worst = std::max(worst, std::abs(cd.s[i].dy[k] - imex.s[i].dy[k]));
+  std::printf("  largest |dy_rel| difference cd - imex: %.3f mm\n", worst * 1e3);
+  EXPECT_LT(worst, 1e-3);
+}

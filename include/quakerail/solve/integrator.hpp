@@ -62,7 +62,9 @@ struct SolverStats {
   long nonlinear_iters = 0;
   long roots = 0;               // events handled
   long restarts = 0;            // integrator resets (events and motion breakpoints)
-  double stable_step_s = 0;     // central difference only
+  double stable_step_s = 0;     // central difference only: estimate at the start [s]
+  double stable_step_min_s = 0; // smallest estimate during the run [s]
+  long stable_step_estimates = 0;  // re-estimates during the run
   double wall_time_s = 0;
   double simulated_time_s = 0;
   double real_time_factor() const { return wall_time_s > 0 ? simulated_time_s / wall_time_s : 0; }
