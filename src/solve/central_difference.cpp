@@ -30,17 +30,22 @@ constexpr double kForceGrowth = 1.25;
 constexpr double kForceFloor_N = 2000.0;
 constexpr long kRecheckSteps = 2000;
 
-// Spectral radius of a square matrix with (nearly) real, non-negative dominant eigenvalue, by
-// power iteration in preallocated vectors.
-double spectral_radius(const Eigen::MatrixXd& A, Eigen::VectorXd& x, Eigen::VectorXd& z) {
-  if (A.rows() == 0) return 0;
-  x.setLinSpaced(A.rows(), 1.0, 2.0);
+// Dominant eigenvalue magnitude of a linear map (nearly real, non-negative dominant eigenvalue)
+// by power iteration from x (kept between calls as the next start); stops when the estimate has
+// changed by less than 1e-7 relative over three iterations.
+template <class Apply>
+double spectral_radius(Apply&& apply, Eigen::VectorXd& x, Eigen::VectorXd& z) {
+  if (x.size() == 0) return 0;
+  if (!(x.norm() > 0)) x.setLinSpaced(x.size(), 1.0, 2.0);
+  x /= x.norm();
   double lambda = 0;
-  for (int it = 0; it < 500; ++it) {
-    z.noalias() = A * x;
+  int settled = 0;
+  for (int it = 0; it < 500 && settled < 3; ++it) {
+    apply(x, z);
     const double nz = z.norm();
     if (nz == 0) return 0;
-    lambda = nz / x.norm();
+    settled = std::abs(nz - lambda) < 1e-7 * nz ? settled + 1 : 0;
+    lambda = nz;
     x = z / nz;
   }
   return lambda;
@@ -48,30 +53,41 @@ double spectral_radius(const Eigen::MatrixXd& A, Eigen::VectorXd& x, Eigen::Vect
 
 }  // namespace
 
-// Stable-step estimate with its Jacobian and matrices allocated once.
+// Stable-step estimate with its Jacobian and vectors allocated once. The blocks of
+// J = [[0, G], [Dq, Dv]] are applied from the sparse Jacobian: stiffness K = -Dq G, damping
+// C = -Dv.
 class StableStepEstimator {
  public:
   explicit StableStepEstimator(const model::Model& m)
       : m_(m), jac_(m, Part::All), f0_(m.n_state()), values_(jac_.pattern().nnz()),
-        G_(Eigen::MatrixXd::Zero(m.nq, m.nv)), Dq_(Eigen::MatrixXd::Zero(m.nv, m.nq)),
-        Dv_(Eigen::MatrixXd::Zero(m.nv, m.nv)), K_(m.nv, m.nv), C_(m.nv, m.nv), x_(m.nv), z_(m.nv) {}
+        xk_(Eigen::VectorXd::Zero(m.nv)), xc_(Eigen::VectorXd::Zero(m.nv)), z_(m.nv), gx_(m.nq) {}
 
   double estimate(OdeSystem& sys, double t, const double* y) {
-    const SparsePattern& p = jac_.pattern();
     sys.rhs(Part::All, t, y, f0_.data());
     jac_.evaluate(sys, t, y, f0_.data(), values_.data());
-    // Blocks of J = [[0, G], [Dq, Dv]]: stiffness K = -Dq G and damping C = -Dv.
-    for (int r = 0; r < p.n; ++r)
-      for (long k = p.row_ptr[r]; k < p.row_ptr[r + 1]; ++k) {
-        const long c = p.col[k];
-        if (r < m_.nq && c >= m_.nq && c < m_.nq + m_.nv) G_(r, c - m_.nq) = values_[k];
-        if (r >= m_.nq && r < m_.nq + m_.nv && c < m_.nq) Dq_(r - m_.nq, c) = values_[k];
-        if (r >= m_.nq && r < m_.nq + m_.nv && c >= m_.nq && c < m_.nq + m_.nv) Dv_(r - m_.nq, c - m_.nq) = values_[k];
+    const SparsePattern& p = jac_.pattern();
+    const int nq = m_.nq, nv = m_.nv;
+    // out = -(rows nq..nq+nv, columns [c0, c1)) * in, in indexed from c0.
+    auto v_rows_times = [&](long c0, long c1, const double* in, Eigen::VectorXd& out) {
+      for (int r = 0; r < nv; ++r) {
+        double sum = 0;
+        for (long k = p.row_ptr[nq + r]; k < p.row_ptr[nq + r + 1]; ++k)
+          if (p.col[k] >= c0 && p.col[k] < c1) sum += values_[k] * in[p.col[k] - c0];
+        out[r] = -sum;
       }
-    K_.noalias() = -Dq_ * G_;
-    C_ = -Dv_;
-    const double w2 = spectral_radius(K_, x_, z_);
-    const double c = spectral_radius(C_, x_, z_);
+    };
+    auto stiffness = [&](const Eigen::VectorXd& x, Eigen::VectorXd& out) {
+      for (int r = 0; r < nq; ++r) {
+        double sum = 0;
+        for (long k = p.row_ptr[r]; k < p.row_ptr[r + 1]; ++k)
+          if (p.col[k] >= nq && p.col[k] < nq + nv) sum += values_[k] * x[p.col[k] - nq];
+        gx_[r] = sum;
+      }
+      v_rows_times(0, nq, gx_.data(), out);
+    };
+    auto damping = [&](const Eigen::VectorXd& x, Eigen::VectorXd& out) { v_rows_times(nq, nq + nv, x.data(), out); };
+    const double w2 = spectral_radius(stiffness, xk_, z_);
+    const double c = spectral_radius(damping, xc_, z_);
     if (w2 <= 0) return c > 0 ? 2.0 / c : 1e-3;
     const double w = std::sqrt(w2);
     const double xi = c / (2.0 * w);
@@ -82,8 +98,7 @@ class StableStepEstimator {
   const model::Model& m_;
   ColouredJacobian jac_;
   std::vector<double> f0_, values_;
-  Eigen::MatrixXd G_, Dq_, Dv_, K_, C_;
-  Eigen::VectorXd x_, z_;
+  Eigen::VectorXd xk_, xc_, z_, gx_;
 };
 
 class CentralDifference final : public Integrator {
