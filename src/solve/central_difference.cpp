@@ -1,4 +1,4 @@
-// Fixed-step explicit central difference in the LS-DYNA style, with its stable-step estimate.
+// Explicit central difference in the LS-DYNA style, with its stable-step estimate.
 //
 //   a_n       = a(t_n, q_n, v_{n-1/2})            (velocity-dependent forces lag half a step)
 //   v_{n+1/2} = v_{n-1/2} + (h_{n-1} + h_n)/2 a_n
@@ -51,8 +51,6 @@ double spectral_radius(Apply&& apply, Eigen::VectorXd& x, Eigen::VectorXd& z) {
   return lambda;
 }
 
-}  // namespace
-
 // Stable-step estimate with its Jacobian and vectors allocated once. The blocks of
 // J = [[0, G], [Dq, Dv]] are applied from the sparse Jacobian: stiffness K = -Dq G, damping
 // C = -Dv.
@@ -100,6 +98,8 @@ class StableStepEstimator {
   std::vector<double> f0_, values_;
   Eigen::VectorXd xk_, xc_, z_, gx_;
 };
+
+}  // namespace
 
 class CentralDifference final : public Integrator {
  public:

@@ -1,16 +1,11 @@
 # A run that fails numerically: exit code 1, summary.json with status "failed" and a cause, and the
 # time series up to the failure kept. Usage: cmake -DEXE=... -DCASE=... -DOUT=... -P check_failed_run.cmake
-execute_process(COMMAND ${EXE} run ${CASE} -o ${OUT} --set solver.max_steps=50
-                RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
-if(NOT rc EQUAL 1)
-  message(FATAL_ERROR "expected exit code 1 (run failed), got ${rc}: ${err}")
-endif()
-file(READ ${OUT}/summary.json s)
-string(JSON status GET "${s}" status)
-string(JSON cause GET "${s}" failure cause)
-string(JSON t_fail GET "${s}" failure t_s)
-if(NOT status STREQUAL "failed" OR NOT cause MATCHES "too many steps")
-  message(FATAL_ERROR "summary.json: status=${status} cause=${cause}")
+include(${CMAKE_CURRENT_LIST_DIR}/run_failing_case.cmake)
+run_failing_case(--set solver.max_steps=50)
+string(JSON cause GET "${summary}" failure cause)
+string(JSON t_fail GET "${summary}" failure t_s)
+if(NOT cause MATCHES "too many steps")
+  message(FATAL_ERROR "summary.json: cause=${cause}")
 endif()
 file(STRINGS ${OUT}/timeseries.csv rows)
 list(LENGTH rows n)

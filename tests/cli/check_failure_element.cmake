@@ -3,20 +3,14 @@
 # (one of that element's states). The case: 5-mm shake of car 1 of a train with ARKODE's default
 # limit of 7 error-test failures per step, which fails at t = 3.99 s (tests/railway/test_train.cpp).
 # Usage: cmake -DEXE=... -DCASE=... -DOUT=... -P check_failure_element.cmake
-execute_process(COMMAND ${EXE} run ${CASE} -o ${OUT} --set excitation.sine.start=tapered
-                        --set train.excited_cars=[1] --set excitation.sine.frequency_hz=2
-                        --set excitation.sine.amplitude_mm=5 --set time.end_s=7.5
-                        --set solver.max_error_test_failures=7
-                RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
-if(NOT rc EQUAL 1)
-  message(FATAL_ERROR "expected exit code 1 (run failed), got ${rc}: ${err}")
-endif()
-file(READ ${OUT}/summary.json s)
-string(JSON status GET "${s}" status)
-string(JSON element GET "${s}" failure element)
-string(JSON state GET "${s}" failure state)
-if(NOT status STREQUAL "failed" OR element STREQUAL "")
-  message(FATAL_ERROR "summary.json: status=${status} element=${element}")
+include(${CMAKE_CURRENT_LIST_DIR}/run_failing_case.cmake)
+run_failing_case(--set excitation.sine.start=tapered --set train.excited_cars=[1]
+                 --set excitation.sine.frequency_hz=2 --set excitation.sine.amplitude_mm=5
+                 --set time.end_s=7.5 --set solver.max_error_test_failures=7)
+string(JSON element GET "${summary}" failure element)
+string(JSON state GET "${summary}" failure state)
+if(element STREQUAL "")
+  message(FATAL_ERROR "summary.json: no failure.element")
 endif()
 string(FIND "${state}" "${element}." pos)
 if(NOT pos EQUAL 0)
