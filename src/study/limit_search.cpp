@@ -59,23 +59,34 @@ void stepping(Grid& g) {
 
 // Bracket, then bisection on the grid. Invariant: lo is safe (or -1, below the grid), hi derails
 // (or last + 1, above the grid); only points strictly between them are evaluated.
-void bisection(Grid& g, Bracket bracket) {
+void bisection(Grid& g, Bracket bracket, std::optional<int> guess) {
   int lo = -1, hi = g.last() + 1;
   auto record = [&](int k) {
     const Outcome o = g.at(k);
-    if (o == Outcome::Safe) lo = k;
-    if (o == Outcome::Derailed) hi = k;
+    if (o == Outcome::Safe) lo = std::max(lo, k);
+    if (o == Outcome::Derailed) hi = std::min(hi, k);
   };
 
-  // Bracket: both ends of the range, or doubling steps from the first amplitude.
-  record(0);
-  if (hi == 0) return;
-  if (bracket == Bracket::Range) {
-    if (g.last() > 0) record(g.last());
+  // Bracket: steps 1, 2, 4, ... away from a guessed limit, in the direction its outcome points
+  // (an unknown guess counts as safe); else both ends of the range, or doubling steps from a_0.
+  if (guess) {
+    const int k0 = *guess;
+    record(k0);
+    if (g.is(k0, Outcome::Derailed)) {
+      for (int step = 1; lo < 0 && k0 - step / 2 > 0; step *= 2) record(std::max(k0 - step, 0));
+    } else {
+      for (int step = 1; hi > g.last() && k0 + step / 2 < g.last(); step *= 2) record(std::min(k0 + step, g.last()));
+    }
   } else {
-    for (int k = 1; hi > g.last() && k <= g.last(); k = std::min(2 * k, g.last())) {
-      record(k);
-      if (k == g.last()) break;
+    record(0);
+    if (hi == 0) return;
+    if (bracket == Bracket::Range) {
+      if (g.last() > 0) record(g.last());
+    } else {
+      for (int k = 1; hi > g.last() && k <= g.last(); k = std::min(2 * k, g.last())) {
+        record(k);
+        if (k == g.last()) break;
+      }
     }
   }
 
@@ -90,6 +101,15 @@ void bisection(Grid& g, Bracket bracket) {
     if (pick < 0) return;  // every point in the bracket was tried and is unknown
     record(pick);
   }
+}
+
+// The grid point nearest to a guessed limit, if any.
+std::optional<int> guess_index(const Grid& g, std::optional<double> guess_mm) {
+  if (!guess_mm) return std::nullopt;
+  int best = 0;
+  for (int k = 1; k <= g.last(); ++k)
+    if (std::abs(g.amplitude(k) - *guess_mm) < std::abs(g.amplitude(best) - *guess_mm)) best = k;
+  return best;
 }
 
 // Evaluates the grid points around the limit; a derailing point below restarts the check lower.
@@ -133,7 +153,7 @@ LimitResult search_limit(const SearchOptions& opt, const std::function<Outcome(d
 
   // Search, then check around what was found.
   if (opt.method == SearchMethod::Stepping) stepping(g);
-  else bisection(g, opt.bracket);
+  else bisection(g, opt.bracket, guess_index(g, opt.guess_mm));
   check(g, opt.check_steps);
 
   // Classify: limit = first derailing amplitude minus one step.

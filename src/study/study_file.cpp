@@ -159,6 +159,17 @@ Study build(const io::Document& doc, const std::string& base_dir) {
   s.amplitude.method = a.string("method") == "bisection" ? SearchMethod::Bisection : SearchMethod::Stepping;
   s.amplitude.bracket = a.string("bracket") == "doubling" ? Bracket::Doubling : Bracket::Range;
   s.amplitude.check_steps = a.integer("check_steps");
+  if (const std::string g = a.string("guess_from"); !g.empty()) {
+    const auto it = std::find_if(s.cases.begin(), s.cases.end(), [&](const ExcitationCase& c) { return c.name == g; });
+    std::string names;
+    for (const auto& c : s.cases) names += (names.empty() ? "" : ", ") + c.name;
+    if (it == s.cases.end())
+      is.list.push_back(a.issue("guess_from", "'" + g + "' is not an excitation case (cases: " + names + ")"));
+    else if (s.amplitude.method != SearchMethod::Bisection)
+      is.list.push_back(a.issue("guess_from", "needs method: bisection (stepping always starts at from_mm)"));
+    else
+      s.guess_case = static_cast<int>(it - s.cases.begin());
+  }
   if (s.amplitude.to_mm < s.amplitude.from_mm)
     is.list.push_back(a.issue("to_mm", "must be >= from_mm (" + format_number(s.amplitude.from_mm) + " mm)"));
   else if ((s.amplitude.to_mm - s.amplitude.from_mm) / s.amplitude.resolution_mm > 1e6)

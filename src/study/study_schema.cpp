@@ -28,6 +28,7 @@ const Schema kAmplitudeSchema{
         enumeration("method", {"stepping", "bisection"}).def("stepping").doc("limit search"),
         enumeration("bracket", {"range", "doubling"}).def("range").doc("first bracket of bisection: the whole range, or steps 1, 2, 4, 8, ... from from_mm"),
         integer("check_steps").min(0).max(100).def("1").doc("grid points checked below the limit and above the first derailing amplitude"),
+        string("guess_from").def("\"\"").doc("bisection only: an excitation case whose limit at the same frequency is the other cases' first guess (bracketed by steps 1, 2, 4, ... from it); its own searches run first and use `bracket`. Empty: no guess"),
     }};
 
 const Schema kDurationSchema{

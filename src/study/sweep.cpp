@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <condition_variable>
 #include <cmath>
 #include <exception>
 #include <filesystem>
@@ -26,7 +27,8 @@ namespace {
 struct MissingRun {};
 }  // namespace
 
-TaskLimit search_task(const Study& s, const Task& t, const RunIndex& known, const Executor* execute, int* executed) {
+TaskLimit search_task(const Study& s, const Task& t, const RunIndex& known, std::optional<double> guess_mm,
+                      const Executor* execute, int* executed) {
   const ExcitationCase& c = s.cases[t.case_index];
   const double f = s.frequencies_hz[t.frequency_index];
   const bool stop = effective_stop_at_derailment(s);
@@ -47,13 +49,48 @@ TaskLimit search_task(const Study& s, const Task& t, const RunIndex& known, cons
     seen.push_back({a, o});
     return o;
   };
+  SearchOptions opt = s.amplitude;
+  opt.guess_mm = guess_mm;
   try {
-    tl.result = search_limit(s.amplitude, oracle);
+    tl.result = search_limit(opt, oracle);
     tl.complete = true;
   } catch (const MissingRun&) {
     tl.result.evaluations = seen;
   }
   return tl;
+}
+
+std::optional<Task> guess_source(const Study& s, const Task& t) {
+  if (s.guess_case < 0 || t.case_index == s.guess_case) return std::nullopt;
+  return Task{s.guess_case, t.frequency_index};
+}
+
+Guess guess_for(const Study& s, const Task& t, const RunIndex& runs) {
+  const auto source = guess_source(s, t);
+  if (!source) return {};
+  const TaskLimit l = search_task(s, *source, runs, std::nullopt, nullptr, nullptr);
+  if (!l.complete) return {false, std::nullopt};
+  switch (l.result.status) {
+    case LimitResult::Status::Found: return {true, *l.result.limit_mm};
+    case LimitResult::Status::DerailsAtFrom: return {true, s.amplitude.from_mm};
+    case LimitResult::Status::NeverDerails: break;
+  }
+  return {true, s.amplitude.to_mm};
+}
+
+std::vector<Task> hand_out_order(const Study& s, std::vector<Task> pending) {
+  std::stable_sort(pending.begin(), pending.end(), [&](const Task& a, const Task& b) {
+    const bool ga = guess_source(s, a).has_value(), gb = guess_source(s, b).has_value();
+    if (ga != gb) return gb;
+    return ga && a.frequency_index < b.frequency_index;
+  });
+  return pending;
+}
+
+int next_ready(const Study& s, const std::vector<Task>& order, const std::vector<char>& started, const RunIndex& runs) {
+  for (std::size_t i = 0; i < order.size(); ++i)
+    if (!started[i] && guess_for(s, order[i], runs).ready) return static_cast<int>(i);
+  return -1;
 }
 
 std::string timeseries_dir(const std::string& out_dir, const Study& s, const Task& t, double amplitude_mm) {
@@ -79,7 +116,7 @@ double expected_runs_per_task(const Study& s) {
 std::vector<Task> pending_tasks(const Study& s, const std::vector<Task>& tasks, const RunIndex& known) {
   std::vector<Task> pending;
   for (const Task& t : tasks)
-    if (!search_task(s, t, known, nullptr, nullptr).complete) pending.push_back(t);
+    if (!replay_task(s, t, known).complete) pending.push_back(t);
   return pending;
 }
 
@@ -90,7 +127,7 @@ void finish(const Study& s, const SweepOptions& opt, const std::vector<Task>& ta
   rep.limits.clear();
   int evaluations = 0;
   for (const Task& t : tasks) {
-    rep.limits.push_back(search_task(s, t, all, nullptr, nullptr));
+    rep.limits.push_back(replay_task(s, t, all));
     evaluations += rep.limits.back().result.runs();
   }
   rep.runs_reused = std::max(0, evaluations - rep.runs_executed);
@@ -103,16 +140,19 @@ void finish(const Study& s, const SweepOptions& opt, const std::vector<Task>& ta
 std::vector<Task> study_tasks(const Study& s, int shard_index, int shard_count) {
   if (shard_count < 1 || shard_index < 0 || shard_index >= shard_count)
     throw std::invalid_argument("study_tasks: shard_index must be in 0..shard_count-1");
+  // With a guess case, a shard holds whole frequencies: every task's guess source is in its shard.
   std::vector<Task> tasks;
   int k = 0;
   for (int c = 0; c < static_cast<int>(s.cases.size()); ++c)
     for (int f = 0; f < static_cast<int>(s.frequencies_hz.size()); ++f, ++k)
-      if (k % shard_count == shard_index) tasks.push_back({c, f});
+      if ((s.guess_case < 0 ? k : f) % shard_count == shard_index) tasks.push_back({c, f});
   return tasks;
 }
 
 TaskLimit replay_task(const Study& s, const Task& t, const RunIndex& runs) {
-  return detail::search_task(s, t, runs, nullptr, nullptr);
+  const detail::Guess g = detail::guess_for(s, t, runs);
+  if (!g.ready) return {s.cases[t.case_index].name, s.frequencies_hz[t.frequency_index], {}, false};
+  return detail::search_task(s, t, runs, g.mm, nullptr, nullptr);
 }
 
 int SweepReport::incomplete() const {
@@ -173,32 +213,56 @@ SweepReport run_sweep(const Study& s, const SweepOptions& opt) {
   detail::Progress progress(opt.progress, static_cast<int>(tasks.size()), static_cast<int>(pending.size()),
                             detail::expected_runs_per_task(s));
 
-  // Workers take the next task from the queue; each search runs sequentially on its worker.
-  std::atomic<std::size_t> next{0};
+  // Workers take the next ready task (its guess source finished) as they finish; each search runs
+  // sequentially on its worker. `runs` holds every record, old and new, for the guesses.
+  const std::vector<Task> order = detail::hand_out_order(s, pending);
+  std::vector<char> started(order.size(), 0);
+  RunIndex runs = known;
+  std::mutex mutex;
+  std::condition_variable changed;
   std::atomic<int> executed{0}, failed{0};
-  std::atomic<bool> abort{false};
+  bool abort = false;
   std::exception_ptr error;
-  std::mutex error_mutex;
   auto worker = [&] {
     try {
-      for (std::size_t i; !abort && (i = next++) < pending.size();) {
-        const Task& t = pending[i];
+      for (;;) {
+        int i = -1;
+        std::optional<double> guess;
+        {
+          std::unique_lock<std::mutex> lock(mutex);
+          changed.wait(lock, [&] {
+            i = detail::next_ready(s, order, started, runs);
+            return abort || i >= 0 || std::find(started.begin(), started.end(), 0) == started.end();
+          });
+          if (abort || i < 0) return;
+          started[static_cast<std::size_t>(i)] = 1;
+          guess = detail::guess_for(s, order[static_cast<std::size_t>(i)], runs).mm;
+        }
+        const Task& t = order[static_cast<std::size_t>(i)];
         detail::Executor ex = [&](const std::vector<std::string>& overrides, double a) {
           RunRecord r = detail::execute_and_log(s, t, overrides, a, opt.out_dir, &log);
+          {
+            const std::lock_guard<std::mutex> lock(mutex);
+            runs.emplace(run_key(r), r);
+          }
           ++executed;
           failed += !r.ok;
           progress.run_done(!r.ok);
           return r;
         };
         int n = 0;
-        detail::search_task(s, t, known, &ex, &n);
+        detail::search_task(s, t, known, guess, &ex, &n);
         progress.task_done(n);
+        changed.notify_all();
       }
     } catch (...) {
       // Only the run log can throw here (disk full, ...): stop every worker, rethrow after join.
-      const std::lock_guard<std::mutex> lock(error_mutex);
-      if (!error) error = std::current_exception();
-      abort = true;
+      {
+        const std::lock_guard<std::mutex> lock(mutex);
+        if (!error) error = std::current_exception();
+        abort = true;
+      }
+      changed.notify_all();
     }
   };
   std::vector<std::thread> pool;

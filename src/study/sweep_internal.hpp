@@ -4,6 +4,7 @@
 #include <chrono>
 #include <functional>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,9 +15,30 @@ namespace quakerail::study::detail {
 /// Runs one amplitude of a task (overrides already built) and records it; returns the record.
 using Executor = std::function<RunRecord(const std::vector<std::string>& overrides, double amplitude_mm)>;
 
-/// The search of one task: each amplitude from `known` if recorded, else through `execute`
-/// (counted in *executed); with execute == nullptr a missing run ends the search incomplete.
-TaskLimit search_task(const Study& s, const Task& t, const RunIndex& known, const Executor* execute, int* executed);
+/// The search of one task from the first guess `guess_mm` (if any): each amplitude from `known`
+/// if recorded, else through `execute` (counted in *executed); with execute == nullptr a missing
+/// run ends the search incomplete.
+TaskLimit search_task(const Study& s, const Task& t, const RunIndex& known, std::optional<double> guess_mm,
+                      const Executor* execute, int* executed);
+
+/// The task whose limit is t's first guess (the study's guess case at t's frequency), if any.
+std::optional<Task> guess_source(const Study& s, const Task& t);
+
+/// t's first guess from the recorded runs: `ready` is false while the source's search is not
+/// complete in `runs`; mm is empty when t has no source. The guess is the source's limit, from_mm
+/// if it derailed already there, to_mm if it never derailed.
+struct Guess {
+  bool ready = true;
+  std::optional<double> mm;
+};
+Guess guess_for(const Study& s, const Task& t, const RunIndex& runs);
+
+/// The order in which pending tasks are handed out: tasks without a guess source first (in
+/// canonical order), then the others by frequency, so that each becomes ready in turn.
+std::vector<Task> hand_out_order(const Study& s, std::vector<Task> pending);
+
+/// Index into `order` of the first task not yet started whose guess is ready, else -1.
+int next_ready(const Study& s, const std::vector<Task>& order, const std::vector<char>& started, const RunIndex& runs);
 
 /// OUTDIR/runs/<case>/<f>Hz_<a>mm when the study keeps time series, else "".
 std::string timeseries_dir(const std::string& out_dir, const Study& s, const Task& t, double amplitude_mm);

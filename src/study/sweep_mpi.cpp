@@ -3,13 +3,16 @@
 //
 // Messages (all MPI_CHAR text on MPI_COMM_WORLD):
 //   worker -> 0  kReady   "" at start, then the number of runs the finished task executed
-//   0 -> worker  kTask    JSON {"task": i, "records": [runs.jsonl lines of that task]}
-//   0 -> worker  kStop    "" when no task is left
+//   0 -> worker  kTask    JSON {"case_index": c, "frequency_index": f, "guess_mm": first guess or
+//                         null, "records": [runs.jsonl lines of that task]}, once its guess is ready
+//   0 -> worker  kStop    "" when every task has been handed out
 //   worker -> 0  kRecord  one runs.jsonl line, sent as soon as the run is done
 // Messages between two ranks arrive in order, so a task's records precede its kReady.
 #include "quakerail/study/sweep.hpp"
 
+#include <algorithm>
 #include <cstdio>
+#include <deque>
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
@@ -118,34 +121,56 @@ void serve(const Study& s, const SweepOptions& opt, int size, const std::vector<
            std::chrono::steady_clock::time_point t0, SweepReport& rep) {
   detail::Progress progress(opt.progress, static_cast<int>(tasks.size()), static_cast<int>(pending.size()),
                             detail::expected_runs_per_task(s));
-  std::size_t next = 0;
-  for (int stopped = 0; stopped < size - 1;) {
+  // Tasks go to idle workers once their guess is ready; `runs` holds every record for the guesses.
+  const std::vector<Task> order = detail::hand_out_order(s, pending);
+  std::vector<char> started(order.size(), 0);
+  RunIndex runs = index_runs(records);
+  std::deque<int> idle;
+  int stopped = 0;
+  auto dispatch = [&] {
+    while (!idle.empty()) {
+      const int i = detail::next_ready(s, order, started, runs);
+      if (i < 0) {
+        if (std::find(started.begin(), started.end(), 0) != started.end()) return;  // wait for a guess
+        for (const int w : idle) send("", w, kStop);
+        stopped += static_cast<int>(idle.size());
+        idle.clear();
+        return;
+      }
+      // The task, its first guess and the recorded runs of its case and frequency.
+      started[static_cast<std::size_t>(i)] = 1;
+      const Task& t = order[static_cast<std::size_t>(i)];
+      const auto guess = detail::guess_for(s, t, runs).mm;
+      nlohmann::json lines = nlohmann::json::array();
+      for (const RunRecord& r : records)
+        if (r.case_name == s.cases[t.case_index].name && r.frequency_hz == s.frequencies_hz[t.frequency_index])
+          lines.push_back(to_json_line(r, judge(r, s.criteria)));
+      send(nlohmann::json{{"case_index", t.case_index},
+                          {"frequency_index", t.frequency_index},
+                          {"guess_mm", guess ? nlohmann::json(*guess) : nlohmann::json(nullptr)},
+                          {"records", lines}}
+               .dump(),
+           idle.front(), kTask);
+      idle.pop_front();
+    }
+  };
+  while (stopped < size - 1) {
     int from = 0, tag = 0;
     const std::string msg = receive(MPI_ANY_SOURCE, &from, &tag);
     if (tag == kRecord) {
       log->append(msg);
       RunRecord r;
-      const bool failed = from_json_line(msg, &r) && !r.ok;
+      const bool parsed = from_json_line(msg, &r);
+      if (parsed) runs.emplace(run_key(r), r);
+      const bool failed = parsed && !r.ok;
       ++rep.runs_executed;
       rep.runs_failed += failed;
       progress.run_done(failed);
       continue;
     }
     if (!msg.empty()) progress.task_done(std::stoi(msg));
-    if (next == pending.size()) {
-      send("", from, kStop);
-      ++stopped;
-      continue;
-    }
-    // The task and the recorded runs of its case and frequency.
-    const Task& t = pending[next];
-    nlohmann::json lines = nlohmann::json::array();
-    for (const RunRecord& r : records)
-      if (r.case_name == s.cases[t.case_index].name && r.frequency_hz == s.frequencies_hz[t.frequency_index])
-        lines.push_back(to_json_line(r, judge(r, s.criteria)));
-    send(nlohmann::json{{"case_index", t.case_index}, {"frequency_index", t.frequency_index}, {"records", lines}}.dump(),
-         from, kTask);
-    ++next;
+    idle.push_back(from);
+    dispatch();
   }
   detail::finish(s, opt, tasks, t0, rep);
   progress.finish(rep);
@@ -163,6 +188,8 @@ void work(const Study& s, const SweepOptions& opt) {
     if (tag == kStop) return;
     const nlohmann::json j = nlohmann::json::parse(msg);
     const Task t{j.at("case_index").get<int>(), j.at("frequency_index").get<int>()};
+    std::optional<double> guess;
+    if (!j.at("guess_mm").is_null()) guess = j.at("guess_mm").get<double>();
     std::vector<RunRecord> records;
     for (const auto& line : j.at("records")) {
       RunRecord r;
@@ -174,7 +201,7 @@ void work(const Study& s, const SweepOptions& opt) {
       return r;
     };
     int n = 0;
-    detail::search_task(s, t, index_runs(records), &ex, &n);
+    detail::search_task(s, t, index_runs(records), guess, &ex, &n);
     send(std::to_string(n), 0, kReady);
   }
 }

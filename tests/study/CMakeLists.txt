@@ -20,6 +20,14 @@ add_test(NAME study.sweep_identical_across_workers
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/sweep_identical.cmake)
 set_tests_properties(study.sweep_identical_across_workers PROPERTIES FIXTURES_SETUP study_results TIMEOUT 120)
 
+# The same with tasks that wait for their guess (amplitude.guess_from).
+add_test(NAME study.sweep_identical_across_workers_guessed
+         COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:quakerail> -DSTUDY=${study_data}/two_body_guessed.study.yaml
+                 -DOUT=${study_out}/parallel_guessed -DMPIEXEC=${MPIEXEC_EXECUTABLE}
+                 -DMPI_NO_LEAK_CHECK=${sanitized}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/sweep_identical.cmake)
+set_tests_properties(study.sweep_identical_across_workers_guessed PROPERTIES TIMEOUT 120)
+
 # Figures from the saved results: limit diagrams from limits.csv, time histories from a real run
 # and from a synthetic run with every channel group; valid PNG and SVG files.
 add_test(NAME study.plot_figures

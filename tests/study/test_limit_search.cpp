@@ -1,6 +1,7 @@
 // Limit search against synthetic oracles whose limit is known by construction.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -110,6 +111,69 @@ TEST(LimitSearch, BisectionRunCountIsLogarithmic) {
     const int dbound = 2 * static_cast<int>(std::ceil(std::log2(k + 1))) + 4;
     EXPECT_LE(search(d, [t](double a) { return threshold(a, t); }).runs(), dbound) << "threshold " << t;
   }
+}
+
+// A guessed limit (another excitation case's): the same limit wherever the guess is, 4 runs when
+// it is right (the limit, the first derailing amplitude and the check on each side), and a cost
+// growing with log2 of the distance between guess and limit when it is wrong.
+TEST(LimitSearch, GuessedBracketFindsTheSameLimit) {
+  SearchOptions o = options(SearchMethod::Bisection);
+  for (const double t : {7.0, 12.5, 47.0, 232.0, 520.0, 998.0}) {
+    auto truth = [t](double a) { return threshold(a, t); };
+    const auto expected = paper_limit(o, truth);
+    ASSERT_TRUE(expected);
+    for (const double guess : {-50.0, 5.0, 100.0, 225.0, 230.0, 235.0, 515.0, 520.0, 990.0, 1000.0, 2000.0}) {
+      o.guess_mm = guess;
+      int calls = 0;
+      const LimitResult r = search(o, truth, &calls);
+      SCOPED_TRACE("threshold " + std::to_string(t) + " mm, guess " + std::to_string(guess) + " mm");
+      ASSERT_EQ(r.status, LimitResult::Status::Found);
+      EXPECT_DOUBLE_EQ(*r.limit_mm, *expected);
+      EXPECT_TRUE(r.limit_verified);
+      EXPECT_TRUE(r.monotone);
+      // Grid steps between the guess (clamped to the grid) and the limit.
+      const double g = std::clamp(guess, o.from_mm, o.to_mm);
+      const double d = std::abs(g - *expected) / o.resolution_mm;
+      if (d == 0 && *expected > o.from_mm && *expected + 10 <= o.to_mm) {
+        EXPECT_EQ(calls, 4);
+      }
+      EXPECT_LE(calls, 2 * static_cast<int>(std::ceil(std::log2(d + 1))) + 4);
+    }
+  }
+  // The guess replaces only the first bracket: without it, the range is bracketed as before.
+  o.guess_mm.reset();
+  int calls = 0;
+  search(o, [](double a) { return threshold(a, 232); }, &calls);
+  EXPECT_GT(calls, 8);
+}
+
+// Guessed brackets at the ends: a limit below the range and no derailment up to to_mm.
+TEST(LimitSearch, GuessedBracketAtTheEndsOfTheRange) {
+  SearchOptions o = options(SearchMethod::Bisection);
+  o.guess_mm = 300;
+  const LimitResult below = search(o, [](double) { return Outcome::Derailed; });
+  EXPECT_EQ(below.status, LimitResult::Status::DerailsAtFrom);
+  EXPECT_EQ(*below.first_derailing_mm, 5.0);
+  const LimitResult never = search(o, [](double) { return Outcome::Safe; });
+  EXPECT_EQ(never.status, LimitResult::Status::NeverDerails);
+  EXPECT_LE(never.runs(), 10);
+}
+
+// A safe window above the first derailing amplitude and a derailing one below a guessed limit:
+// the check sees both, as from the range bracket.
+TEST(LimitSearch, GuessedBracketFlagsNonMonotoneWindows) {
+  SearchOptions o = options(SearchMethod::Bisection);
+  o.guess_mm = 195;
+  auto above = [](double a) { return (a >= 200 && a < 205) || a >= 210 ? Outcome::Derailed : Outcome::Safe; };
+  const LimitResult r = search(o, above);
+  EXPECT_DOUBLE_EQ(*r.limit_mm, 195);
+  EXPECT_FALSE(r.monotone);
+  o.guess_mm = 195;
+  auto below = [](double a) { return a == 190 || a >= 200 ? Outcome::Derailed : Outcome::Safe; };
+  const LimitResult b = search(o, below);
+  EXPECT_DOUBLE_EQ(*b.limit_mm, 185);
+  EXPECT_FALSE(b.monotone);
+  EXPECT_EQ(b.limit_mm, paper_limit(o, below));
 }
 
 TEST(LimitSearch, NeverDerailsUpToTo) {

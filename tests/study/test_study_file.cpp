@@ -142,6 +142,16 @@ TEST(StudyFile, BadFrequencies) {
             std::string::npos);
 }
 
+// guess_from must name an excitation case and needs bisection.
+TEST(StudyFile, GuessFromNamesACaseAndNeedsBisection) {
+  const std::string head = "base_case: two_body_study.yaml\nfrequencies_hz: [1]\nexcitation_cases: {a: [], b: []}\n";
+  const std::string unknown = errors(head + "amplitude: {to_mm: 10, method: bisection, guess_from: c}\n");
+  EXPECT_NE(unknown.find("amplitude.guess_from: 'c' is not an excitation case (cases: a, b)"), std::string::npos) << unknown;
+  EXPECT_NE(unknown.find(":4:"), std::string::npos) << unknown;
+  const std::string stepping = errors(head + "amplitude: {to_mm: 10, guess_from: a}\n");
+  EXPECT_NE(stepping.find("needs method: bisection"), std::string::npos) << stepping;
+}
+
 TEST(StudyFile, SetOverridesTheStudy) {
   const Study s = load(kMinimal, {"amplitude.method=bisection", "criteria=[lateral_70mm, event:stopper]"});
   EXPECT_EQ(s.amplitude.method, SearchMethod::Bisection);

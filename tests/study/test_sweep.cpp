@@ -2,6 +2,7 @@
 // written independently of the study code, resume after an interruption, threads, failures.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -80,8 +81,11 @@ TEST(Sweep, LimitsMatchABruteForceScan) {
   const Study bisection = load_study(kStudy, {"amplitude.method=bisection"});
   const SweepReport rs = sweep(stepping, fresh_dir("scan_stepping"));
   const SweepReport rb = sweep(bisection, fresh_dir("scan_bisection"));
+  const Study guessed = load_study(kStudy, {"amplitude.method=bisection", "amplitude.guess_from=base"});
+  const SweepReport rg = sweep(guessed, fresh_dir("scan_guessed"));
   ASSERT_EQ(rs.limits.size(), 4u);
   ASSERT_EQ(rb.limits.size(), 4u);
+  ASSERT_EQ(rg.limits.size(), 4u);
 
   for (std::size_t i = 0; i < rs.limits.size(); ++i) {
     const TaskLimit& l = rs.limits[i];
@@ -102,16 +106,29 @@ TEST(Sweep, LimitsMatchABruteForceScan) {
       EXPECT_TRUE(l.result.monotone);
       EXPECT_EQ(rb.limits[i].result.limit_mm, l.result.limit_mm);  // bisection agrees when monotone
       EXPECT_LT(rb.limits[i].result.runs(), static_cast<int>(derailed.size()));
+      EXPECT_EQ(rg.limits[i].result.limit_mm, l.result.limit_mm);  // and so does the guessed bracket
     }
   }
   EXPECT_EQ(rs.runs_failed, 0);
+
+  // The guess case searches as plain bisection; the other case starts at its limit.
+  for (std::size_t i = 0; i < 2; ++i) {
+    const LimitResult& base_g = rg.limits[i].result;  // base, 0.8 and 2.0 Hz
+    EXPECT_EQ(rg.limits[i].case_name, "base");
+    EXPECT_EQ(base_g.runs(), rb.limits[i].result.runs());
+    const LimitResult& other = rg.limits[i + 2].result;
+    ASSERT_FALSE(other.evaluations.empty());
+    EXPECT_DOUBLE_EQ(other.evaluations.front().amplitude_mm, *base_g.limit_mm);
+    // Bracketing from the guess costs about twice log2 of its distance to the limit, in steps.
+    const double d = std::abs(*other.limit_mm - *base_g.limit_mm) / 5;
+    EXPECT_LE(other.runs(), 2 * static_cast<int>(std::ceil(std::log2(d + 1))) + 4);
+  }
 }
 
 // A sweep killed after k runs (runs.jsonl cut there, with or without a torn half line) resumes,
 // runs exactly the missing runs and writes the same limits.csv.
-TEST(Sweep, ResumeRunsExactlyTheRest) {
-  const Study s = load_study(kStudy);
-  const std::string full = fresh_dir("resume_full");
+void check_resume(const Study& s, const std::string& name) {
+  const std::string full = fresh_dir(name + "_full");
   const SweepReport ref = sweep(s, full);
   const auto all = lines(full + "/runs.jsonl");
   const int n = static_cast<int>(all.size());
@@ -127,7 +144,7 @@ TEST(Sweep, ResumeRunsExactlyTheRest) {
   for (const int k : {n / 3, 2 * n / 3}) {
     for (const bool torn : {false, true}) {
       SCOPED_TRACE("k = " + std::to_string(k) + (torn ? ", torn last line" : ""));
-      const std::string dir = fresh_dir("resume_" + std::to_string(k) + (torn ? "_torn" : ""));
+      const std::string dir = fresh_dir(name + "_" + std::to_string(k) + (torn ? "_torn" : ""));
       fs::create_directories(dir);
       {
         std::ofstream out(dir + "/runs.jsonl", std::ios::binary);
@@ -150,6 +167,24 @@ TEST(Sweep, ResumeRunsExactlyTheRest) {
   const SweepReport again = sweep(s, full);
   EXPECT_EQ(again.runs_executed, 0);
   EXPECT_EQ(again.runs_reused, n);
+}
+
+TEST(Sweep, ResumeRunsExactlyTheRest) {
+  check_resume(load_study(kStudy), "resume");
+  // Cut inside the guess case's searches or after them: the other case's guesses replay alike.
+  check_resume(load_study(kStudy, {"amplitude.method=bisection", "amplitude.guess_from=base"}), "resume_guessed");
+}
+
+TEST(Sweep, ThreadsGiveTheSameBytesWithGuessedBrackets) {
+  const Study s = load_study(kStudy, {"amplitude.method=bisection", "amplitude.guess_from=base",
+                                      "frequencies_hz=[0.8, 1.4, 2.0]"});
+  const std::string one = fresh_dir("guess_j1"), two = fresh_dir("guess_j2");
+  const SweepReport r1 = sweep(s, one, 1);
+  const SweepReport r2 = sweep(s, two, 2);
+  EXPECT_EQ(r2.workers, 2);
+  EXPECT_EQ(r1.runs_executed, r2.runs_executed);
+  EXPECT_EQ(read(one + "/limits.csv"), read(two + "/limits.csv"));
+  EXPECT_EQ(read(one + "/limits.json"), read(two + "/limits.json"));
 }
 
 TEST(Sweep, ThreadsGiveTheSameBytes) {
@@ -251,6 +286,22 @@ TEST(Sweep, ShardsPartitionTheTasks) {
   for (int i = 0; i < 4; ++i) total += study_tasks(s, i, 4).size();
   EXPECT_EQ(total, all.size());
   EXPECT_THROW(study_tasks(s, 4, 4), std::invalid_argument);
+
+  // With a guess case, shards split the frequencies: each task's guess source is in its shard.
+  const Study g = load_study(kStudy, {"frequencies_hz={from: 0.5, step: 0.1, to: 1.5}", "amplitude.method=bisection",
+                                      "amplitude.guess_from=base"});
+  total = 0;
+  for (int i = 0; i < 4; ++i) {
+    const auto shard = study_tasks(g, i, 4);
+    total += shard.size();
+    for (const Task& t : shard) {
+      EXPECT_EQ(t.frequency_index % 4, i);
+      EXPECT_TRUE(std::any_of(shard.begin(), shard.end(), [&](const Task& u) {
+        return u.case_index == g.guess_case && u.frequency_index == t.frequency_index;
+      }));
+    }
+  }
+  EXPECT_EQ(total, all.size());
 }
 
 }  // namespace

@@ -9,8 +9,8 @@
 // Reported limit (both methods, as the seed paper): the first derailing amplitude minus one step,
 // where "first derailing" is the lowest derailing amplitude among those evaluated.
 //   stepping   the paper's procedure: a_0, a_1, ... until the first derailing amplitude.
-//   bisection  bracket (the whole range, or doubling steps from a_0), then bisection on the grid
-//              down to one step.
+//   bisection  bracket (the whole range, doubling steps from a_0, or steps 1, 2, 4, ... away from
+//              a guessed limit), then bisection on the grid down to one step.
 // Both then check the grid amplitudes around the limit (check_steps below the limit and above the
 // first derailing one); a derailing amplitude found below continues the search downwards until a
 // safe one is found. Derailment versus amplitude need not be monotone: if any evaluated derailing
@@ -38,6 +38,11 @@ struct SearchOptions {
   SearchMethod method = SearchMethod::Stepping;
   Bracket bracket = Bracket::Range;
   int check_steps = 1;        ///< grid points checked on each side of the limit (0 = none)
+  /// Bisection only: a guessed limit [mm] (e.g. another excitation case's at the same frequency).
+  /// When set, the first bracket comes from it instead of `bracket`: the nearest grid point a_g,
+  /// then a_{g+1}, a_{g+2}, a_{g+4}, ... upwards while safe, or a_{g-1}, a_{g-2}, a_{g-4}, ...
+  /// downwards while derailing. The reported limit keeps its definition; only the runs differ.
+  std::optional<double> guess_mm;
 };
 
 /// The grid amplitudes a_0..a_K [mm], rounded to 1e-9 mm so that equal amplitudes print alike.

@@ -49,6 +49,9 @@ struct Study {
   std::vector<double> frequencies_hz;       ///< ascending, distinct [Hz]
   SearchOptions amplitude;                  ///< amplitude grid and search method [mm]
   std::vector<ExcitationCase> cases;        ///< sorted by name
+  /// Excitation case (index into cases) whose limit at a frequency is the first guess of the
+  /// other cases' searches there (amplitude.guess_from); -1: no guess.
+  int guess_case = -1;
   std::string frequency_key = "excitation.sine.frequency_hz";
   std::string amplitude_key = "excitation.sine.amplitude_mm";
   double amplitude_key_per_mm = 1;          ///< value written per mm: 1 (`_mm` key) or 1e-3 (`_m`)
