@@ -9,11 +9,14 @@ base_case: ../three_car_in_phase_1Hz.yaml
 # One start for all four cases: a co-moving start cannot be used when only one car is excited.
 overrides: ["excitation.sine.start=tapered"]
 frequencies_hz: {from: 0.5, step: 0.1, to: 2.0}
+# The three-car cases start their search from the single car's limit at the same frequency
+# (the single car's own searches run first, bracketed by the whole range).
 amplitude:
   from_mm: 5
   to_mm: 1000
   resolution_mm: 5
   method: bisection
+  guess_from: single_car
 excitation_cases:
   single_car: ["train.cars=1"]
   in_phase: []
