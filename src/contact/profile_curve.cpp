@@ -131,8 +131,9 @@ std::size_t ProfileCurve::locate(double s, std::size_t hint) const {
   return std::min(i, nseg - 1);
 }
 
-ProfileCurve::Sample ProfileCurve::eval(double s, std::size_t& hint) const {
-  hint = locate(s, hint);
+inline ProfileCurve::Sample ProfileCurve::sample_at(double s, std::size_t& hint) const {
+  // Fast path of locate(): s still in the hinted segment.
+  if (!(hint < cubic_.size() && s >= knots_[hint] && s < knots_[hint + 1])) hint = locate(s, hint);
   const Cubic& q = cubic_[hint];
   const double t = s - knots_[hint];
   Sample r;
@@ -142,6 +143,8 @@ ProfileCurve::Sample ProfileCurve::eval(double s, std::size_t& hint) const {
   return r;
 }
 
+ProfileCurve::Sample ProfileCurve::eval(double s, std::size_t& hint) const { return sample_at(s, hint); }
+
 Vec2 ProfileCurve::tangent(double s) const { return eval(s).dp.normalized(); }
 
 Vec2 ProfileCurve::normal(double s) const {
@@ -150,36 +153,48 @@ Vec2 ProfileCurve::normal(double s) const {
 }
 
 ProfileCurve::Projection ProfileCurve::project(const Vec2& q, double s0, std::size_t hint) const {
+  const double s = std::clamp(s0, 0.0, length());
+  Sample S = sample_at(s, hint);
+  return project(q, s, hint, S);
+}
+
+ProfileCurve::Projection ProfileCurve::project(const Vec2& q, double s0, std::size_t hint,
+                                               Sample& S) const {
   const double L = length();
-  double s = std::clamp(s0, 0.0, L);
-  Sample S = eval(s, hint);
+  double s = s0;
   // Newton on g(s) = (p - q)·p' = 0, with a gradient fallback where the Hessian is not positive.
   // Convergence is quadratic: once a step is below 1e-7 m the next one is at round-off level, so
   // that step is taken and the iteration ends.
   for (int it = 0; it < 40; ++it) {
-    const Vec2 r = S.p - q;
-    const double g = r.dot(S.dp);
-    const double dp2 = S.dp.squaredNorm();
-    double H = dp2 + r.dot(S.ddp);
+    const double rx = S.p.x() - q.x(), ry = S.p.y() - q.y();
+    const double g = rx * S.dp.x() + ry * S.dp.y();
+    const double dp2 = S.dp.x() * S.dp.x() + S.dp.y() * S.dp.y();
+    double H = dp2 + (rx * S.ddp.x() + ry * S.ddp.y());
     if (H < 0.1 * dp2) H = dp2;
-    const double limit = 2.0 * r.norm() + 1e-6;
-    const double step = std::clamp(-g / H, -limit, limit);
+    double step = -g / H;
+    // Step limited to 2 |r| + 1e-6 (the square root only where the limit may bind).
+    const double r2 = rx * rx + ry * ry;
+    if (step * step > 4.0 * r2) {
+      const double limit = 2.0 * std::sqrt(r2) + 1e-6;
+      step = std::clamp(step, -limit, limit);
+    }
     const double s_new = std::clamp(s + step, 0.0, L);
     if (s_new == s) break;
     s = s_new;
-    S = eval(s, hint);
+    S = sample_at(s, hint);
     if (std::abs(step) < 1e-7) break;
   }
   Projection out;
   out.s = s;
   out.p = S.p;
-  const double speed = S.dp.norm();
-  const Vec2 t = S.dp / speed;
-  out.n = Vec2(-t.y(), t.x());
-  out.signed_distance = (q - S.p).dot(out.n);
-  out.curvature = -(S.dp.x() * S.ddp.y() - S.dp.y() * S.ddp.x()) / (speed * speed * speed);
+  const double inv_speed = 1.0 / std::sqrt(S.dp.x() * S.dp.x() + S.dp.y() * S.dp.y());
+  const double tx = S.dp.x() * inv_speed, ty = S.dp.y() * inv_speed;
+  out.n = Vec2(-ty, tx);
+  const double qx = q.x() - S.p.x(), qy = q.y() - S.p.y();
+  out.signed_distance = qx * (-ty) + qy * tx;
+  out.curvature = -(S.dp.x() * S.ddp.y() - S.dp.y() * S.ddp.x()) * (inv_speed * inv_speed * inv_speed);
   out.segment = hint;
-  const double g = (S.p - q).dot(S.dp);
+  const double g = -(qx * S.dp.x() + qy * S.dp.y());
   out.at_end = (s <= 0.0 && g > 0.0) || (s >= L && g < 0.0);
   return out;
 }

@@ -36,14 +36,27 @@ inline Vec3 circle_direction(const Vec3& d, const Vec3& a, double& m_out) {
   const double m2 = e.squaredNorm();
   const double m = std::sqrt(m2);
   m_out = m;
-  if (m >= kParallelBlend) return e / m;
+  if (m >= kParallelBlend) return e * (1.0 / m);
   const Vec3 g(0.0, 0.0, -1.0);
   Vec3 gp = g - g.dot(a) * a;
   const double lam = (1.0 - m / kParallelBlend) * (1.0 - m / kParallelBlend);
   if (gp.squaredNorm() < 1e-12) gp = Vec3(1.0, 0.0, 0.0) - a.x() * a;  // axle vertical
   e += lam * gp;
   const double n = e.norm();
-  return n > 0.0 ? Vec3(e / n) : Vec3(0.0, 0.0, -1.0);
+  return n > 0.0 ? Vec3(e * (1.0 / n)) : Vec3(0.0, 0.0, -1.0);
+}
+
+// circle_direction(-n, a) for a target normal n = (0, ny, nz) (targets are extruded along X).
+inline Vec3 circle_direction_yz(double ny, double nz, const Vec3& a, double& m_out) {
+  const double da = -(ny * a.y() + nz * a.z());  // d . a with d = -n
+  const double ex = -da * a.x(), ey = -ny - da * a.y(), ez = -nz - da * a.z();
+  const double m = std::sqrt(ex * ex + ey * ey + ez * ez);
+  if (m >= kParallelBlend) {
+    m_out = m;
+    const double inv = 1.0 / m;
+    return Vec3(ex * inv, ey * inv, ez * inv);
+  }
+  return circle_direction(Vec3(0.0, -ny, -nz), a, m_out);
 }
 
 // Narrow phase of one strip: deepest point of its circle in the target and its signed distance.
@@ -57,23 +70,31 @@ struct StripContact {
   bool valid = false; // foot point inside the profile (not clamped to an end)
 };
 
-StripContact narrow_phase(const ProfileCurve& prof, const Frame& f, double y_w, double r,
-                          StripCache& c) {
+inline StripContact narrow_phase(const ProfileCurve& prof, const Frame& f, double y_w, double r,
+                                 StripCache& c) {
   StripContact out;
   const Vec3 C = f.p + f.a * y_w;
-  Vec3 n(0.0, c.n.x(), c.n.y());
+  if (!c.has_sample) {
+    std::size_t h = c.seg;
+    c.s = std::clamp(c.s, 0.0, prof.length());
+    c.at = prof.eval(c.s, h);
+    c.seg = h;
+    c.has_sample = true;
+  }
   ProfileCurve::Projection pr;
   // Fixed point: extreme point along -n, its foot point, the new normal; stops when the point no
   // longer moves (one projection without yaw and roll, two or three otherwise).
   double m;
-  Vec3 e = circle_direction(-n, f.a, m);
+  Vec3 e = circle_direction_yz(c.n.x(), c.n.y(), f.a, m);
   Vec3 P = C + r * e;
+  double ny = c.n.x(), nz = c.n.y();
   for (int it = 0; it < 8; ++it) {
-    pr = prof.project(Vec2(P.y(), P.z()), c.s, c.seg);
+    pr = prof.project(Vec2(P.y(), P.z()), c.s, c.seg, c.at);
     c.s = pr.s;
     c.seg = pr.segment;
-    n = Vec3(0.0, pr.n.x(), pr.n.y());
-    const Vec3 e_new = circle_direction(-n, f.a, m);
+    ny = pr.n.x();
+    nz = pr.n.y();
+    const Vec3 e_new = circle_direction_yz(ny, nz, f.a, m);
     const double moved = r * r * (e_new - e).squaredNorm();
     if (moved < 1e-26) break;
     e = e_new;
@@ -83,8 +104,8 @@ StripContact narrow_phase(const ProfileCurve& prof, const Frame& f, double y_w, 
   out.e_r = e;
   out.n_perp = m;
   out.kappa = pr.curvature;
-  c.n = Vec2(n.y(), n.z());
-  out.n = n;
+  c.n = Vec2(ny, nz);
+  out.n = Vec3(0.0, ny, nz);
   out.gap = pr.signed_distance;
   out.valid = !pr.at_end;
   return out;
@@ -136,6 +157,7 @@ void broad_phase(const WheelContactModel& m, const ContactTarget& tg, const Fram
           c.s = tg.mesh_s[j] + t * (tg.mesh_s[j + 1] - tg.mesh_s[j]);
           c.seg = tg.profile.locate(c.s, c.seg);
           c.n = tg.profile.normal(c.s);
+          c.has_sample = false;
         }
       }
     } else if (!wt.queried) {
@@ -145,6 +167,7 @@ void broad_phase(const WheelContactModel& m, const ContactTarget& tg, const Fram
       c.s = pr.s;
       c.seg = pr.segment;
       c.n = pr.n;
+      c.has_sample = false;
     }
     if (hit || was_close || !bp.use_embree)
       wt.candidates[static_cast<std::size_t>(count++)] = static_cast<int>(i);

@@ -80,6 +80,10 @@ class ProfileCurve {
   /// Local closest point of q, by Newton iteration from s0 (segment hint `hint`). Converges to the
   /// nearest local minimum of the distance; allocation-free.
   Projection project(const Vec2& q, double s0, std::size_t hint = 0) const;
+  /// The same projection warm-started from S = eval(s0, hint) already at hand (s0 in
+  /// [0, length()], hint its segment): saves that evaluation. On return S is the sample at the
+  /// foot point (and the result's segment its segment), ready for the next call.
+  Projection project(const Vec2& q, double s0, std::size_t hint, Sample& S) const;
   /// Global closest point of q (scans all segments, then refines). For setup and tests.
   Projection project_global(const Vec2& q) const;
 
@@ -99,6 +103,8 @@ class ProfileCurve {
   struct Cubic {
     Vec2 a, b, c, d;
   };
+  // eval() with the segment search inlined (the projection's inner loop).
+  inline Sample sample_at(double s, std::size_t& hint) const;
   std::vector<double> knots_;  // parameters of the knots [m]
   std::vector<Cubic> cubic_;   // one cubic per segment
   bool reversed_ = false;

@@ -204,6 +204,8 @@ struct StripCache {
   std::size_t seg = 0;   ///< segment hint
   Vec2 n = Vec2(0, 1);   ///< last target normal (Y, Z) [-]
   double gap = 1e9;      ///< gap at the last full sweep [m]
+  ProfileCurve::Sample at{};  ///< target profile at s (the next projection's warm start)
+  bool has_sample = false;    ///< `at` belongs to the current s (false after a new guess)
 };
 
 /// Mutable state of one wheel's evaluation (one per wheel per thread); preallocated.
