@@ -213,45 +213,62 @@ void evaluate_target(const WheelContactModel& m, std::size_t ti, const TargetMot
   Vec3 sumFP[2] = {Vec3::Zero(), Vec3::Zero()}, sumFn[2] = {Vec3::Zero(), Vec3::Zero()};
 
   const double sg = side_sign(m.side);
-  for (int k = 0; k < wt.candidate_count; ++k) {
-    const auto i = static_cast<std::size_t>(wt.candidates[static_cast<std::size_t>(k)]);
-    StripCache& c = wt.strip[i];
-    if (!full && c.gap > moved) continue;
-    ++ws.strip_evaluations;
-    const StripContact sc = narrow_phase(tg.profile, f, m.strip_y[i], m.strip_r[i], c);
-    if (!sc.valid) {
-      if (full) c.gap = 1e9;
-      continue;
+  const Vec3 axial = sg * f.a;
+  // Strips in chunks: first the narrow phase of every strip of the chunk (independent of each
+  // other, so that the processor overlaps their chains of square roots and divisions), then
+  // their forces in strip order.
+  constexpr int kChunk = 32;
+  StripContact sc_buf[kChunk];
+  int idx_buf[kChunk];
+  int kc = 0;
+  while (kc < wt.candidate_count) {
+    int nb = 0;
+    for (; kc < wt.candidate_count && nb < kChunk; ++kc) {
+      const int i = wt.candidates[static_cast<std::size_t>(kc)];
+      StripCache& c = wt.strip[static_cast<std::size_t>(i)];
+      if (!full && c.gap > moved) continue;
+      sc_buf[nb] = narrow_phase(tg.profile, f, m.strip_y[static_cast<std::size_t>(i)],
+                                m.strip_r[static_cast<std::size_t>(i)], c);
+      idx_buf[nb++] = i;
     }
-    // Penetration across the strip: delta(t) = -gap_c - g1 t - g2 t^2 / 2 along the wheel
-    // profile tangent t_W, with g1 = n . t_W and g2 the relative curvature of the two profiles.
-    const Vec3& e_r = sc.e_r;
-    const Vec3 axial = sg * f.a;
-    const Vec3 tW = m.strip_nf[i] * axial - m.strip_nu[i] * e_r;
-    const Vec3 nW = m.strip_nu[i] * axial + m.strip_nf[i] * e_r;
-    const Vec3 tau(0.0, sc.n.z(), -sc.n.y());
-    const double tt = tau.dot(tW);
-    const double g1 = sc.n.dot(tW);
-    const double g2 = -m.strip_kappa[i] * sc.n.dot(nW) + sc.kappa * tt * tt;
-    const OverlapIntegral ov = strip_overlap(-sc.gap, g1, g2, 0.5 * m.strip_ds[i]);
-    if (full) c.gap = -ov.max_penetration;
-    if (!(ov.I > 0.0)) continue;
-    // Normal force at the overlap centroid, along the target normal.
-    const Vec3 Pc = sc.P + (ov.M / ov.I) * tW;
-    const Vec3 rP = Pc - f.p;
-    const Vec3 vP = f.v + f.w.cross(rP);
-    const double delta_rate = -sc.n.dot(vP);
-    const double F = strip_normal_force(tg.law.normal, ov.I, delta_rate, m.strip_r[i], sc.n_perp);
-    const Vec3 Fn = F * sc.n;
-    wr.force += Fn;
-    wr.torque += rP.cross(Fn);
-    const int zk = rail && m.strip_flange[i] != 0 ? 1 : 0;
-    ZoneResult& z = out.zone[static_cast<std::size_t>(z0 + zk)];
-    z.penetration = std::max(z.penetration, ov.max_penetration);
-    ++z.strips_in_contact;
-    sumF[zk] += F;
-    sumFP[zk] += F * Pc;
-    sumFn[zk] += Fn;
+    ws.strip_evaluations += nb;
+    for (int b = 0; b < nb; ++b) {
+      const auto i = static_cast<std::size_t>(idx_buf[b]);
+      StripCache& c = wt.strip[i];
+      const StripContact& sc = sc_buf[b];
+      if (!sc.valid) {
+        if (full) c.gap = 1e9;
+        continue;
+      }
+      // Penetration across the strip: delta(t) = -gap_c - g1 t - g2 t^2 / 2 along the wheel
+      // profile tangent t_W, with g1 = n . t_W and g2 the relative curvature of the two profiles.
+      const Vec3& e_r = sc.e_r;
+      const Vec3 tW = m.strip_nf[i] * axial - m.strip_nu[i] * e_r;
+      const Vec3 nW = m.strip_nu[i] * axial + m.strip_nf[i] * e_r;
+      const Vec3 tau(0.0, sc.n.z(), -sc.n.y());
+      const double tt = tau.dot(tW);
+      const double g1 = sc.n.dot(tW);
+      const double g2 = -m.strip_kappa[i] * sc.n.dot(nW) + sc.kappa * tt * tt;
+      const OverlapIntegral ov = strip_overlap(-sc.gap, g1, g2, 0.5 * m.strip_ds[i]);
+      if (full) c.gap = -ov.max_penetration;
+      if (!(ov.I > 0.0)) continue;
+      // Normal force at the overlap centroid, along the target normal.
+      const Vec3 Pc = sc.P + (ov.M / ov.I) * tW;
+      const Vec3 rP = Pc - f.p;
+      const Vec3 vP = f.v + f.w.cross(rP);
+      const double delta_rate = -sc.n.dot(vP);
+      const double F = strip_normal_force(tg.law.normal, ov.I, delta_rate, m.strip_r[i], sc.n_perp);
+      const Vec3 Fn = F * sc.n;
+      wr.force += Fn;
+      wr.torque += rP.cross(Fn);
+      const int zk = rail && m.strip_flange[i] != 0 ? 1 : 0;
+      ZoneResult& z = out.zone[static_cast<std::size_t>(z0 + zk)];
+      z.penetration = std::max(z.penetration, ov.max_penetration);
+      ++z.strips_in_contact;
+      sumF[zk] += F;
+      sumFP[zk] += F * Pc;
+      sumFn[zk] += Fn;
+    }
   }
   if (full) wt.X_sweep = mo.X_TW;
 
