@@ -160,6 +160,11 @@ ProfileCurve::Projection ProfileCurve::project(const Vec2& q, double s0, std::si
 
 ProfileCurve::Projection ProfileCurve::project(const Vec2& q, double s0, std::size_t hint,
                                                Sample& S) const {
+  const double s = foot_point(q, s0, hint, S);
+  return projection_at(q, s, hint, S);
+}
+
+double ProfileCurve::foot_point(const Vec2& q, double s0, std::size_t& hint, Sample& S) const {
   const double L = length();
   double s = s0;
   // Newton on g(s) = (p - q)·p' = 0, with a gradient fallback where the Hessian is not positive.
@@ -184,6 +189,12 @@ ProfileCurve::Projection ProfileCurve::project(const Vec2& q, double s0, std::si
     S = sample_at(s, hint);
     if (std::abs(step) < 1e-7) break;
   }
+  return s;
+}
+
+ProfileCurve::Projection ProfileCurve::projection_at(const Vec2& q, double s, std::size_t hint,
+                                                     const Sample& S) const {
+  const double L = length();
   Projection out;
   out.s = s;
   out.p = S.p;

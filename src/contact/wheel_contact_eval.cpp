@@ -25,7 +25,8 @@ struct Frame {
 // Bound on the motion of any wheel point relative to an extruded target between two poses,
 // ignoring translation along the extrusion [m].
 double motion_bound(const Pose& a, const Pose& b, double bound_radius) {
-  return std::hypot(a.p.y() - b.p.y(), a.p.z() - b.p.z()) + (a.R - b.R).norm() * bound_radius;
+  const double dy = a.p.y() - b.p.y(), dz = a.p.z() - b.p.z();
+  return std::sqrt(dy * dy + dz * dz) + (a.R - b.R).norm() * bound_radius;
 }
 
 // Direction (unit, perpendicular to the axle) from a strip centre to the point of its circle that
@@ -59,15 +60,32 @@ inline Vec3 circle_direction_yz(double ny, double nz, const Vec3& a, double& m_o
   return circle_direction(Vec3(0.0, -ny, -nz), a, m_out);
 }
 
+// circle_direction(-n, a) for the target normal n along (-dp_Z, dp_Y) / |dp| of a profile
+// tangent dp = (dp_Y, dp_Z), without normalising n first.
+inline Vec3 circle_direction_tangent(const Vec2& dp, const Vec3& a, double& m_out) {
+  const double da = dp.y() * a.y() - dp.x() * a.z();  // d . a with d = (0, dp_Z, -dp_Y)
+  const double ex = -da * a.x(), ey = dp.y() - da * a.y(), ez = -dp.x() - da * a.z();
+  const double e2 = ex * ex + ey * ey + ez * ez, d2 = dp.x() * dp.x() + dp.y() * dp.y();
+  if (e2 >= kParallelBlend * kParallelBlend * d2) {
+    m_out = std::sqrt(e2 / d2);
+    const double inv = 1.0 / std::sqrt(e2);
+    return Vec3(ex * inv, ey * inv, ez * inv);
+  }
+  const double inv_d = 1.0 / std::sqrt(d2);
+  return circle_direction(Vec3(0.0, dp.y() * inv_d, -dp.x() * inv_d), a, m_out);
+}
+
 // Narrow phase of one strip: deepest point of its circle in the target and its signed distance.
+// (No default member values: a chunk buffer of these is not cleared on every evaluation;
+// narrow_phase sets every member.)
 struct StripContact {
-  Vec3 P;             // point of the circle [m]
-  Vec3 n;             // target outward normal at the foot point [-]
-  double n_perp = 1;  // |component of n perpendicular to the axle| [-]
-  double kappa = 0;   // target curvature at the foot point, positive convex [1/m]
-  Vec3 e_r;           // unit vector from the circle centre to P [-]
-  double gap = 1e9;   // signed distance (negative = penetration) [m]
-  bool valid = false; // foot point inside the profile (not clamped to an end)
+  Vec3 P;         // point of the circle [m]
+  Vec3 n;         // target outward normal at the foot point [-]
+  double n_perp;  // |component of n perpendicular to the axle| [-]
+  double kappa;   // target curvature at the foot point, positive convex [1/m]
+  Vec3 e_r;       // unit vector from the circle centre to P [-]
+  double gap;     // signed distance (negative = penetration) [m]
+  bool valid;     // foot point inside the profile (not clamped to an end)
 };
 
 inline StripContact narrow_phase(const ProfileCurve& prof, const Frame& f, double y_w, double r,
@@ -81,31 +99,29 @@ inline StripContact narrow_phase(const ProfileCurve& prof, const Frame& f, doubl
     c.seg = h;
     c.has_sample = true;
   }
-  ProfileCurve::Projection pr;
   // Fixed point: extreme point along -n, its foot point, the new normal; stops when the point no
-  // longer moves (one projection without yaw and roll, two or three otherwise).
+  // longer moves (one projection without yaw and roll, two or three otherwise). The direction is
+  // taken from the foot point's tangent; the normalised projection only once, at the end.
   double m;
   Vec3 e = circle_direction_yz(c.n.x(), c.n.y(), f.a, m);
   Vec3 P = C + r * e;
-  double ny = c.n.x(), nz = c.n.y();
+  Vec2 q(P.y(), P.z());
   for (int it = 0; it < 8; ++it) {
-    pr = prof.project(Vec2(P.y(), P.z()), c.s, c.seg, c.at);
-    c.s = pr.s;
-    c.seg = pr.segment;
-    ny = pr.n.x();
-    nz = pr.n.y();
-    const Vec3 e_new = circle_direction_yz(ny, nz, f.a, m);
+    q = Vec2(P.y(), P.z());
+    c.s = prof.foot_point(q, c.s, c.seg, c.at);
+    const Vec3 e_new = circle_direction_tangent(c.at.dp, f.a, m);
     const double moved = r * r * (e_new - e).squaredNorm();
     if (moved < 1e-26) break;
     e = e_new;
     P = C + r * e;
   }
+  const ProfileCurve::Projection pr = prof.projection_at(q, c.s, c.seg, c.at);
   out.P = P;
   out.e_r = e;
   out.n_perp = m;
   out.kappa = pr.curvature;
-  c.n = Vec2(ny, nz);
-  out.n = Vec3(0.0, ny, nz);
+  c.n = pr.n;
+  out.n = Vec3(0.0, pr.n.x(), pr.n.y());
   out.gap = pr.signed_distance;
   out.valid = !pr.at_end;
   return out;

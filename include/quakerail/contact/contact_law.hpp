@@ -86,7 +86,10 @@ inline OverlapIntegral strip_overlap(double d0, double g1, double g2, double h) 
   // Roots of q inside (-h, h) split the strip; q > 0 exactly on the pieces kept below.
   double cuts[4] = {-h, 0.0, 0.0, 0.0};
   int nc = 1;
-  const bool inside = qa > 0.0 && qb > 0.0 && g2 >= 0.0;  // no root can lie inside
+  // No root can lie inside when both ends are positive and q is concave (g2 >= 0), or convex
+  // with its vertex outside the strip or its minimum positive (no real roots).
+  const bool inside = qa > 0.0 && qb > 0.0 &&
+                      (g2 >= 0.0 || std::abs(g1) >= -g2 * h || g1 * g1 - 4.0 * a * d0 <= 0.0);
   if (!inside) {
     if (std::abs(g2) * h < 1e-9 * (std::abs(g1) + 1e-300)) {
       const double t = g1 != 0.0 ? d0 / g1 : 2.0 * h;

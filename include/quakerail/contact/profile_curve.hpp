@@ -84,6 +84,11 @@ class ProfileCurve {
   /// [0, length()], hint its segment): saves that evaluation. On return S is the sample at the
   /// foot point (and the result's segment its segment), ready for the next call.
   Projection project(const Vec2& q, double s0, std::size_t hint, Sample& S) const;
+  /// The two halves of that projection. foot_point(): the Newton iteration alone, returns the
+  /// foot-point parameter; S and hint become the sample and segment there.
+  double foot_point(const Vec2& q, double s0, std::size_t& hint, Sample& S) const;
+  /// projection_at(): the projection of q with its foot point at s (S = eval(s), hint its segment).
+  Projection projection_at(const Vec2& q, double s, std::size_t hint, const Sample& S) const;
   /// Global closest point of q (scans all segments, then refines). For setup and tests.
   Projection project_global(const Vec2& q) const;
 
