@@ -258,13 +258,15 @@ void evaluate_target(const WheelContactModel& m, std::size_t ti, const TargetMot
       }
       // Penetration across the strip: delta(t) = -gap_c - g1 t - g2 t^2 / 2 along the wheel
       // profile tangent t_W, with g1 = n . t_W and g2 the relative curvature of the two profiles.
+      // (Scalars: n and the target tangent tau = (0, n_Z, -n_Y) have no X component.)
       const Vec3& e_r = sc.e_r;
-      const Vec3 tW = m.strip_nf[i] * axial - m.strip_nu[i] * e_r;
-      const Vec3 nW = m.strip_nu[i] * axial + m.strip_nf[i] * e_r;
-      const Vec3 tau(0.0, sc.n.z(), -sc.n.y());
-      const double tt = tau.dot(tW);
-      const double g1 = sc.n.dot(tW);
-      const double g2 = -m.strip_kappa[i] * sc.n.dot(nW) + sc.kappa * tt * tt;
+      const double nf = m.strip_nf[i], nu = m.strip_nu[i];
+      const Vec3 tW = nf * axial - nu * e_r;
+      const double ny = sc.n.y(), nz = sc.n.z();
+      const double nWy = nu * axial.y() + nf * e_r.y(), nWz = nu * axial.z() + nf * e_r.z();
+      const double tt = nz * tW.y() - ny * tW.z();
+      const double g1 = ny * tW.y() + nz * tW.z();
+      const double g2 = -m.strip_kappa[i] * (ny * nWy + nz * nWz) + sc.kappa * tt * tt;
       const OverlapIntegral ov = strip_overlap(-sc.gap, g1, g2, 0.5 * m.strip_ds[i]);
       if (full) c.gap = -ov.max_penetration;
       if (!(ov.I > 0.0)) continue;
