@@ -11,6 +11,7 @@
 // since the last estimate, and every 2000 steps, and the step follows safety x the estimate.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include <Eigen/Core>
@@ -51,39 +52,63 @@ double spectral_radius(Apply&& apply, Eigen::VectorXd& x, Eigen::VectorXd& z) {
   return lambda;
 }
 
-// Stable-step estimate with its Jacobian and vectors allocated once. The blocks of
-// J = [[0, G], [Dq, Dv]] are applied from the sparse Jacobian: stiffness K = -Dq G, damping
-// C = -Dv.
+// Stable-step estimate with its Jacobians and vectors allocated once. J = [[0, G], [Dq, Dv]] is
+// the sum of the implicit part's coloured Jacobian, with the reduced wheel evaluations, and the
+// explicit part's (gravity and gyroscopic terms, and whatever the solver split moved there); both
+// perturb only the q and v columns, all that the estimate reads (three cars: 624 wheel
+// evaluations, against 2424 for one Jacobian of the whole RHS). G comes from the part holding
+// the kinematics; Dq and Dv are the sums of both parts' v rows. Stiffness K = -Dq G, damping
+// C = -Dv, applied from the three blocks gathered into their own CSR arrays.
 class StableStepEstimator {
  public:
   explicit StableStepEstimator(const model::Model& m)
-      : m_(m), jac_(m, Part::All), f0_(m.n_state()), values_(jac_.pattern().nnz()),
-        xk_(Eigen::VectorXd::Zero(m.nv)), xc_(Eigen::VectorXd::Zero(m.nv)), z_(m.nv), gx_(m.nq) {}
+      : imp_(m, Part::Implicit, true, false), exp_(m, Part::Explicit, false, false), f0i_(m.n_state()),
+        f0e_(m.n_state()), vi_(imp_.pattern().nnz()), ve_(exp_.pattern().nnz()),
+        xk_(Eigen::VectorXd::Zero(m.nv)), xc_(Eigen::VectorXd::Zero(m.nv)), z_(m.nv), gx_(m.nq) {
+    const int nq = m.nq, nv = m.nv;
+    const SparsePattern& pi = imp_.pattern();
+    const SparsePattern& pe = exp_.pattern();
+    // G: q rows, v columns, from the part holding the kinematics.
+    const bool kin_imp = m.split.kinematics_implicit;
+    const SparsePattern& pk = kin_imp ? pi : pe;
+    g_.row_ptr.assign(nq + 1, 0);
+    for (int r = 0; r < nq; ++r) {
+      for (long k = pk.row_ptr[r]; k < pk.row_ptr[r + 1]; ++k)
+        if (pk.col[k] >= nq && pk.col[k] < nq + nv) g_.add(pk.col[k] - nq, kin_imp ? k : -1, kin_imp ? -1 : k);
+      g_.row_ptr[r + 1] = g_.nnz();
+    }
+    // Dq, Dv: v rows of both parts, the union of their (sorted) columns.
+    dq_.row_ptr.assign(nv + 1, 0);
+    dv_.row_ptr.assign(nv + 1, 0);
+    for (int r = 0; r < nv; ++r) {
+      long a = pi.row_ptr[nq + r], a1 = pi.row_ptr[nq + r + 1];
+      long b = pe.row_ptr[nq + r], b1 = pe.row_ptr[nq + r + 1];
+      while (a < a1 || b < b1) {
+        const long ca = a < a1 ? pi.col[a] : std::numeric_limits<long>::max();
+        const long cb = b < b1 ? pe.col[b] : std::numeric_limits<long>::max();
+        const long c = std::min(ca, cb);
+        const long ka = ca == c ? a++ : -1, kb = cb == c ? b++ : -1;
+        if (c < nq) dq_.add(c, ka, kb);
+        else if (c < nq + nv) dv_.add(c - nq, ka, kb);
+      }
+      dq_.row_ptr[r + 1] = dq_.nnz();
+      dv_.row_ptr[r + 1] = dv_.nnz();
+    }
+  }
 
   double estimate(OdeSystem& sys, double t, const double* y) {
-    sys.rhs(Part::All, t, y, f0_.data());
-    jac_.evaluate(sys, t, y, f0_.data(), values_.data());
-    const SparsePattern& p = jac_.pattern();
-    const int nq = m_.nq, nv = m_.nv;
-    // out = -(rows nq..nq+nv, columns [c0, c1)) * in, in indexed from c0.
-    auto v_rows_times = [&](long c0, long c1, const double* in, Eigen::VectorXd& out) {
-      for (int r = 0; r < nv; ++r) {
-        double sum = 0;
-        for (long k = p.row_ptr[nq + r]; k < p.row_ptr[nq + r + 1]; ++k)
-          if (p.col[k] >= c0 && p.col[k] < c1) sum += values_[k] * in[p.col[k] - c0];
-        out[r] = -sum;
-      }
-    };
+    sys.rhs(Part::Implicit, t, y, f0i_.data());
+    sys.rhs(Part::Explicit, t, y, f0e_.data());
+    imp_.evaluate(sys, t, y, f0i_.data(), vi_.data());
+    exp_.evaluate(sys, t, y, f0e_.data(), ve_.data());
+    g_.gather(vi_, ve_);
+    dq_.gather(vi_, ve_);
+    dv_.gather(vi_, ve_);
     auto stiffness = [&](const Eigen::VectorXd& x, Eigen::VectorXd& out) {
-      for (int r = 0; r < nq; ++r) {
-        double sum = 0;
-        for (long k = p.row_ptr[r]; k < p.row_ptr[r + 1]; ++k)
-          if (p.col[k] >= nq && p.col[k] < nq + nv) sum += values_[k] * x[p.col[k] - nq];
-        gx_[r] = sum;
-      }
-      v_rows_times(0, nq, gx_.data(), out);
+      g_.times(x.data(), gx_.data(), 1.0);
+      dq_.times(gx_.data(), out.data(), -1.0);
     };
-    auto damping = [&](const Eigen::VectorXd& x, Eigen::VectorXd& out) { v_rows_times(nq, nq + nv, x.data(), out); };
+    auto damping = [&](const Eigen::VectorXd& x, Eigen::VectorXd& out) { dv_.times(x.data(), out.data(), -1.0); };
     const double w2 = spectral_radius(stiffness, xk_, z_);
     const double c = spectral_radius(damping, xc_, z_);
     if (w2 <= 0) return c > 0 ? 2.0 / c : 1e-3;
@@ -93,9 +118,36 @@ class StableStepEstimator {
   }
 
  private:
-  const model::Model& m_;
-  ColouredJacobian jac_;
-  std::vector<double> f0_, values_;
+  // One block of J in CSR, each entry the sum of an implicit-part and an explicit-part entry
+  // (positions in their value arrays, -1 = not in that part's pattern).
+  struct Block {
+    std::vector<long> row_ptr, col, from_imp, from_exp;
+    std::vector<double> value;
+    long nnz() const { return static_cast<long>(col.size()); }
+    void add(long c, long ki, long ke) {
+      col.push_back(c);
+      from_imp.push_back(ki);
+      from_exp.push_back(ke);
+      value.push_back(0.0);
+    }
+    void gather(const std::vector<double>& vi, const std::vector<double>& ve) {
+      for (long k = 0; k < nnz(); ++k)
+        value[k] = (from_imp[k] >= 0 ? vi[from_imp[k]] : 0.0) + (from_exp[k] >= 0 ? ve[from_exp[k]] : 0.0);
+    }
+    // out = scale * B in
+    void times(const double* in, double* out, double scale) const {
+      const long rows = static_cast<long>(row_ptr.size()) - 1;
+      for (long r = 0; r < rows; ++r) {
+        double sum = 0;
+        for (long k = row_ptr[r]; k < row_ptr[r + 1]; ++k) sum += value[k] * in[col[k]];
+        out[r] = scale * sum;
+      }
+    }
+  };
+
+  ColouredJacobian imp_, exp_;
+  std::vector<double> f0i_, f0e_, vi_, ve_;
+  Block g_, dq_, dv_;
   Eigen::VectorXd xk_, xc_, z_, gx_;
 };
 
@@ -191,7 +243,10 @@ class CentralDifference final : public Integrator {
   SolverStats stats() const override {
     SolverStats s;
     s.steps = steps_;
-    s.rhs_explicit = sys_.rhs_count(Part::All);
+    // fe: full right-hand sides (one per step) and the explicit part's for the stable-step
+    // Jacobians; fi: the implicit part's for them (most with only the perturbed wheels).
+    s.rhs_explicit = sys_.rhs_count(Part::All) + sys_.rhs_count(Part::Explicit);
+    s.rhs_implicit = sys_.rhs_count(Part::Implicit);
     s.stable_step_s = stable_;
     s.stable_step_min_s = stable_min_;
     s.stable_step_estimates = estimates_;

@@ -57,7 +57,8 @@ static std::vector<std::vector<int>> owned_columns(const Model& m) {
   return cols;
 }
 
-ColouredJacobian::ColouredJacobian(const Model& m, Part part, bool reduce_wheels) : part_(part) {
+ColouredJacobian::ColouredJacobian(const Model& m, Part part, bool reduce_wheels, bool internal_columns)
+    : part_(part) {
   const int n = m.n_state();
   const auto nb = body_neighbourhoods(m, part);
   const bool kinematics = selected(part, m.split.kinematics_implicit);
@@ -112,7 +113,8 @@ ColouredJacobian::ColouredJacobian(const Model& m, Part part, bool reduce_wheels
     for (size_t l = 0; l < max_owned; ++l) {
       std::vector<int> cols;
       for (size_t i = 0; i < m.bodies.size(); ++i)
-        if (colour[i] == c && l < owned[i].size()) cols.push_back(owned[i][l]);
+        if (colour[i] == c && l < owned[i].size() && (internal_columns || owned[i][l] < m.nq + m.nv))
+          cols.push_back(owned[i][l]);
       if (!cols.empty()) colour_columns_.push_back(cols);
     }
   }

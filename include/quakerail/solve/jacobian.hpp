@@ -25,7 +25,11 @@ class ColouredJacobian {
  public:
   /// reduce_wheels: evaluate each column group only with the wheel contacts its columns touch
   /// (same values up to rounding; off = every group evaluates the whole part).
-  ColouredJacobian(const model::Model& model, model::Part part, bool reduce_wheels = true);
+  /// internal_columns = false: leave the internal-state (bristle) columns out of the column
+  /// groups; their entries (still in the pattern) are not written. For callers that read only
+  /// the q and v columns (the central difference's stable step).
+  ColouredJacobian(const model::Model& model, model::Part part, bool reduce_wheels = true,
+                   bool internal_columns = true);
   const SparsePattern& pattern() const { return pattern_; }
   int n_colours() const { return static_cast<int>(colour_columns_.size()); }
   /// Wheel-contact evaluations one Jacobian costs (sum over the column groups and the reduced
