@@ -17,11 +17,15 @@ amplitude:
   resolution_mm: 5
   method: bisection
   guess_from: single_car
+# The trains run with the central difference at its stable step, the single car with ImEx: on
+# the runs near the limit that a search evaluates, the central difference is the faster scheme
+# for three cars and ImEx for one car (docs/results.md, benchmarks/README.md). Both schemes give
+# the same limits (docs/results.md); `--set 'excitation_cases={...}'` switches them.
 excitation_cases:
   single_car: ["train.cars=1"]
-  in_phase: []
-  car1_only: ["train.excited_cars=[1]"]
-  car2_only: ["train.excited_cars=[2]"]
+  in_phase: ["solver.scheme=cd"]
+  car1_only: ["train.excited_cars=[1]", "solver.scheme=cd"]
+  car2_only: ["train.excited_cars=[2]", "solver.scheme=cd"]
 duration:
   periods: 5
   free_s: 5
