@@ -100,7 +100,7 @@ void add_sweep_command(CLI::App& app) {
   cmd->add_option("-o,--out", a->out_dir, "output directory (an existing one is resumed)");
   cmd->add_option("-j,--jobs", a->jobs, "local worker threads (0: one per hardware thread)")->check(CLI::NonNegativeNumber);
   cmd->add_option("--set", a->sets, "override a study key: KEY=VALUE (repeatable)");
-  cmd->add_option("--shard", a->shard, "run only the tasks t with t % N == I (I/N, 0-based), e.g. for job arrays");
+  cmd->add_option("--shard", a->shard, "run only the tasks t with t % N == I (I/N, 0-based; with amplitude.guess_from, the frequencies f with f % N == I), e.g. for job arrays");
   cmd->add_option("--merge", a->merge, "first merge the runs.jsonl of these output directories into OUTDIR")->expected(1, -1);
   cmd->add_flag("--limits-only", a->limits_only, "run nothing: rewrite limits.csv and limits.json from runs.jsonl");
   cmd->add_flag("-q,--quiet", a->quiet, "no progress on stderr");

@@ -87,6 +87,15 @@ std::vector<Task> hand_out_order(const Study& s, std::vector<Task> pending) {
   return pending;
 }
 
+std::string no_guess_message(const Study& s, const std::vector<Task>& order, const std::vector<char>& started) {
+  for (std::size_t i = 0; i < order.size(); ++i)
+    if (!started[i])
+      return "sweep: the guess of excitation case '" + s.cases[order[i].case_index].name + "' at " +
+             format_number(s.frequencies_hz[order[i].frequency_index]) + " Hz cannot be replayed from runs.jsonl: the search of '" +
+             s.cases[s.guess_case].name + "' there is incomplete although it has finished (an unreadable record?)";
+  return "sweep: no task left";
+}
+
 int next_ready(const Study& s, const std::vector<Task>& order, const std::vector<char>& started, const RunIndex& runs) {
   for (std::size_t i = 0; i < order.size(); ++i)
     if (!started[i] && guess_for(s, order[i], runs).ready) return static_cast<int>(i);
@@ -222,6 +231,7 @@ SweepReport run_sweep(const Study& s, const SweepOptions& opt) {
   std::condition_variable changed;
   std::atomic<int> executed{0}, failed{0};
   bool abort = false;
+  int busy = 0;  // workers running a task
   std::exception_ptr error;
   auto worker = [&] {
     try {
@@ -232,10 +242,13 @@ SweepReport run_sweep(const Study& s, const SweepOptions& opt) {
           std::unique_lock<std::mutex> lock(mutex);
           changed.wait(lock, [&] {
             i = detail::next_ready(s, order, started, runs);
-            return abort || i >= 0 || std::find(started.begin(), started.end(), 0) == started.end();
+            const bool left = std::find(started.begin(), started.end(), 0) != started.end();
+            if (i < 0 && left && busy == 0) throw std::runtime_error(detail::no_guess_message(s, order, started));
+            return abort || i >= 0 || !left;
           });
           if (abort || i < 0) return;
           started[static_cast<std::size_t>(i)] = 1;
+          ++busy;
           guess = detail::guess_for(s, order[static_cast<std::size_t>(i)], runs).mm;
         }
         const Task& t = order[static_cast<std::size_t>(i)];
@@ -253,6 +266,10 @@ SweepReport run_sweep(const Study& s, const SweepOptions& opt) {
         int n = 0;
         detail::search_task(s, t, known, guess, &ex, &n);
         progress.task_done(n);
+        {
+          const std::lock_guard<std::mutex> lock(mutex);
+          --busy;
+        }
         changed.notify_all();
       }
     } catch (...) {
@@ -343,6 +360,8 @@ void write_limits(const std::string& out_dir, const Study& s, const std::vector<
                   {"excitation_cases", cases},
                   {"criteria", criteria},
                   {"method", s.amplitude.method == SearchMethod::Bisection ? "bisection" : "stepping"},
+                  {"bracket", s.amplitude.bracket == Bracket::Doubling ? "doubling" : "range"},
+                  {"guess_from", s.guess_case >= 0 ? json(s.cases[s.guess_case].name) : json(nullptr)},
                   {"from_mm", s.amplitude.from_mm},
                   {"to_mm", s.amplitude.to_mm},
                   {"resolution_mm", s.amplitude.resolution_mm},

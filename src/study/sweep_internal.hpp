@@ -37,6 +37,10 @@ Guess guess_for(const Study& s, const Task& t, const RunIndex& runs);
 /// canonical order), then the others by frequency, so that each becomes ready in turn.
 std::vector<Task> hand_out_order(const Study& s, std::vector<Task> pending);
 
+/// The error when no worker is busy and the tasks left wait for a guess that cannot come (the
+/// guess source finished, but its search does not replay from the records).
+std::string no_guess_message(const Study& s, const std::vector<Task>& order, const std::vector<char>& started);
+
 /// Index into `order` of the first task not yet started whose guess is ready, else -1.
 int next_ready(const Study& s, const std::vector<Task>& order, const std::vector<char>& started, const RunIndex& runs);
 

@@ -131,7 +131,12 @@ void serve(const Study& s, const SweepOptions& opt, int size, const std::vector<
     while (!idle.empty()) {
       const int i = detail::next_ready(s, order, started, runs);
       if (i < 0) {
-        if (std::find(started.begin(), started.end(), 0) != started.end()) return;  // wait for a guess
+        if (std::find(started.begin(), started.end(), 0) != started.end()) {
+          // Wait for a guess, unless no worker is busy: then it cannot come.
+          if (static_cast<int>(idle.size()) + stopped == size - 1)
+            throw std::runtime_error(detail::no_guess_message(s, order, started));
+          return;
+        }
         for (const int w : idle) send("", w, kStop);
         stopped += static_cast<int>(idle.size());
         idle.clear();

@@ -20,10 +20,11 @@ add_test(NAME study.sweep_identical_across_workers
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/sweep_identical.cmake)
 set_tests_properties(study.sweep_identical_across_workers PROPERTIES FIXTURES_SETUP study_results TIMEOUT 120)
 
-# The same with tasks that wait for their guess (amplitude.guess_from).
+# The same with tasks that wait for their guess (amplitude.guess_from); three ranks, so that two
+# MPI workers run and one waits for a guess.
 add_test(NAME study.sweep_identical_across_workers_guessed
          COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:quakerail> -DSTUDY=${study_data}/two_body_guessed.study.yaml
-                 -DOUT=${study_out}/parallel_guessed -DMPIEXEC=${MPIEXEC_EXECUTABLE}
+                 -DOUT=${study_out}/parallel_guessed -DMPIEXEC=${MPIEXEC_EXECUTABLE} -DMPI_RANKS=3
                  -DMPI_NO_LEAK_CHECK=${sanitized}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/sweep_identical.cmake)
 set_tests_properties(study.sweep_identical_across_workers_guessed PROPERTIES TIMEOUT 120)

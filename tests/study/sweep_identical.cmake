@@ -1,5 +1,5 @@
-# Runs the study with -j 1, -j 2 and (if MPIEXEC is set) mpirun -n 2, then requires byte-identical
-# limits.csv. Arguments: EXE, STUDY, OUT, MPIEXEC (may be empty).
+# Runs the study with -j 1, -j 2 and (if MPIEXEC is set) mpirun -n MPI_RANKS (default 2), then
+# requires byte-identical limits.csv. Arguments: EXE, STUDY, OUT, MPIEXEC (may be empty), MPI_RANKS.
 file(REMOVE_RECURSE ${OUT})
 
 function(sweep name)
@@ -27,7 +27,10 @@ if(MPIEXEC)
   if(MPI_NO_LEAK_CHECK)
     set(env ${CMAKE_COMMAND} -E env "ASAN_OPTIONS=$ENV{ASAN_OPTIONS}:detect_leaks=0")
   endif()
-  sweep(mpi2 ${env} ${MPIEXEC} ${flags} -n 2 ${EXE} sweep ${STUDY} -o ${OUT}/mpi2)
+  if(NOT MPI_RANKS)
+    set(MPI_RANKS 2)
+  endif()
+  sweep(mpi2 ${env} ${MPIEXEC} ${flags} -n ${MPI_RANKS} ${EXE} sweep ${STUDY} -o ${OUT}/mpi2)
   list(APPEND dirs mpi2)
 else()
   message(STATUS "MPI not found: mpirun leg skipped")

@@ -114,7 +114,9 @@ TEST(Sweep, LimitsMatchABruteForceScan) {
   // The guess case searches as plain bisection; the other case starts at its limit.
   for (std::size_t i = 0; i < 2; ++i) {
     const LimitResult& base_g = rg.limits[i].result;  // base, 0.8 and 2.0 Hz
-    EXPECT_EQ(rg.limits[i].case_name, "base");
+    ASSERT_EQ(rg.limits[i].case_name, "base");
+    ASSERT_EQ(rg.limits[i + 2].case_name, "stiff_secondary");
+    ASSERT_TRUE(base_g.limit_mm && rg.limits[i + 2].result.limit_mm);
     EXPECT_EQ(base_g.runs(), rb.limits[i].result.runs());
     const LimitResult& other = rg.limits[i + 2].result;
     ASSERT_FALSE(other.evaluations.empty());

@@ -30,7 +30,9 @@ struct Task {
 };
 
 /// Every task in canonical order (case name, then frequency); with shards, only the tasks t with
-/// t % shard_count == shard_index.
+/// t % shard_count == shard_index, or, when the study has a guess case (amplitude.guess_from),
+/// the tasks of the frequencies f with f % shard_count == shard_index (a task and its guess
+/// source stay in one shard).
 std::vector<Task> study_tasks(const Study& s, int shard_index = 0, int shard_count = 1);
 
 /// The limit of one task after the sweep.
@@ -42,7 +44,8 @@ struct TaskLimit {
 };
 
 /// Replays the search of one task from recorded runs only; complete = false at the first amplitude
-/// without a record (the result then holds the evaluations up to there).
+/// without a record (the result then holds the evaluations up to there), or when the search of
+/// its guess source is not complete (the result then holds no evaluations).
 TaskLimit replay_task(const Study& s, const Task& t, const RunIndex& runs);
 
 struct SweepOptions {
