@@ -11,11 +11,13 @@ study:
   description: single-car derailment limit, 0.3-3.0 Hz, 5 mm resolution, both criteria (seed paper Fig. 9)
 base_case: ../single_car_sine_0p5Hz_520mm.yaml
 frequencies_hz: {from: 0.3, step: 0.1, to: 3.0}
+# The fall-off searches start from the 70-mm limit at the same frequency (equal from 1.0 Hz up).
 amplitude:
   from_mm: 5
   to_mm: 1500
   resolution_mm: 5
   method: bisection
+  guess_from: lateral_70mm
 excitation_cases:
   lateral_70mm: []
   wheel_fall_off: ["derailment.lateral_limit_mm=1000000"]
