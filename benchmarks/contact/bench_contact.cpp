@@ -50,12 +50,11 @@ struct LoadedWheel {
 
 // Contact evaluation of one loaded wheel at (nearly) rest: the ARKODE stage-to-stage case
 // (the wheel moves by microns, the broad phase stays cached).
-void BM_ContactEvalPerWheel(benchmark::State& st) {
-  const LoadedWheel f(st.range(0) * 1e-3);
+// Evaluates the wheel in pose m, moving it by +-1 um per call; counters for strips.
+void run_per_wheel(benchmark::State& st, const LoadedWheel& f, TargetMotion m) {
   auto ws = make_workspace(f.model);
   auto r = make_result(f.model);
   const std::vector<double> z(f.model.bristle_state_count(), 0.0);
-  TargetMotion m = f.motion(0.0, 0.1e-3);
   evaluate_wheel(f.model, &m, z.data(), ws, r);
   const long s0 = ws.strip_evaluations, e0 = ws.evaluations;
   long i = 0;
@@ -68,28 +67,20 @@ void BM_ContactEvalPerWheel(benchmark::State& st) {
   st.counters["strip_evals_per_call"] =
       static_cast<double>(ws.strip_evaluations - s0) / static_cast<double>(ws.evaluations - e0);
 }
+
+void BM_ContactEvalPerWheel(benchmark::State& st) {
+  const LoadedWheel f(st.range(0) * 1e-3);
+  run_per_wheel(st, f, f.motion(0.0, 0.1e-3));
+}
 BENCHMARK(BM_ContactEvalPerWheel)->Arg(1)->Arg(2)->Arg(3);
 
 // The same with the wheel yawed by 5 mrad and rolled by 2 mrad relative to the rail (as in a
 // running vehicle): the strips' fixed point needs more than one projection.
 void BM_ContactEvalPerWheelYawed(benchmark::State& st) {
   const LoadedWheel f(st.range(0) * 1e-3);
-  auto ws = make_workspace(f.model);
-  auto r = make_result(f.model);
-  const std::vector<double> z(f.model.bristle_state_count(), 0.0);
   TargetMotion m = f.motion(0.0, 0.1e-3);
   m.X_TW.R = (Eigen::AngleAxisd(5e-3, Vec3::UnitZ()) * Eigen::AngleAxisd(2e-3, Vec3::UnitX())).toRotationMatrix();
-  evaluate_wheel(f.model, &m, z.data(), ws, r);
-  const long s0 = ws.strip_evaluations, e0 = ws.evaluations;
-  long i = 0;
-  for (auto _ : st) {
-    m.X_TW.p.y() += (++i & 1) ? 1e-6 : -1e-6;
-    evaluate_wheel(f.model, &m, z.data(), ws, r);
-    benchmark::DoNotOptimize(r.wrench[0].force);
-  }
-  st.counters["strips_in_contact"] = r.zone[0].strips_in_contact + r.zone[1].strips_in_contact;
-  st.counters["strip_evals_per_call"] =
-      static_cast<double>(ws.strip_evaluations - s0) / static_cast<double>(ws.evaluations - e0);
+  run_per_wheel(st, f, m);
 }
 BENCHMARK(BM_ContactEvalPerWheelYawed)->Arg(2);
 

@@ -177,27 +177,26 @@ TEST(Sweep, ResumeRunsExactlyTheRest) {
   check_resume(load_study(kStudy, {"amplitude.method=bisection", "amplitude.guess_from=base"}), "resume_guessed");
 }
 
-TEST(Sweep, ThreadsGiveTheSameBytesWithGuessedBrackets) {
-  const Study s = load_study(kStudy, {"amplitude.method=bisection", "amplitude.guess_from=base",
-                                      "frequencies_hz=[0.8, 1.4, 2.0]"});
-  const std::string one = fresh_dir("guess_j1"), two = fresh_dir("guess_j2");
+// Sweeps s on one and on two threads; returns the -j 1 output directory after comparing.
+std::string expect_same_bytes_on_one_and_two_threads(const Study& s, const std::string& name) {
+  const std::string one = fresh_dir(name + "_j1"), two = fresh_dir(name + "_j2");
   const SweepReport r1 = sweep(s, one, 1);
   const SweepReport r2 = sweep(s, two, 2);
   EXPECT_EQ(r2.workers, 2);
   EXPECT_EQ(r1.runs_executed, r2.runs_executed);
   EXPECT_EQ(read(one + "/limits.csv"), read(two + "/limits.csv"));
   EXPECT_EQ(read(one + "/limits.json"), read(two + "/limits.json"));
+  return one;
+}
+
+TEST(Sweep, ThreadsGiveTheSameBytesWithGuessedBrackets) {
+  expect_same_bytes_on_one_and_two_threads(
+      load_study(kStudy, {"amplitude.method=bisection", "amplitude.guess_from=base", "frequencies_hz=[0.8, 1.4, 2.0]"}),
+      "guess");
 }
 
 TEST(Sweep, ThreadsGiveTheSameBytes) {
-  const Study s = load_study(kStudy);
-  const std::string one = fresh_dir("j1"), two = fresh_dir("j2");
-  const SweepReport r1 = sweep(s, one, 1);
-  const SweepReport r2 = sweep(s, two, 2);
-  EXPECT_EQ(r2.workers, 2);
-  EXPECT_EQ(r1.runs_executed, r2.runs_executed);
-  EXPECT_EQ(read(one + "/limits.csv"), read(two + "/limits.csv"));
-  EXPECT_EQ(read(one + "/limits.json"), read(two + "/limits.json"));
+  const std::string one = expect_same_bytes_on_one_and_two_threads(load_study(kStudy), "plain");
   const std::string csv = read(one + "/limits.csv");
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
             "case,frequency_hz,limit_amplitude_mm,first_derailing_amplitude_mm,limit_acceleration_mps2,runs,monotone");
