@@ -125,11 +125,19 @@ struct Stroke {
 /// attachments together), as for the spring-damper.
 /// Interior points are breakpoints: each is an event, and between events the active segment is
 /// frozen so the right-hand side stays smooth.
+///
+/// Optional damping while engaged (stoppers that do not rebound elastically): the law's free
+/// zone is its run of segments whose end forces are all zero; outside it the spring is engaged
+/// and adds c(s) ds/dt (tension positive), where c rises linearly from 0 at the free-zone edge to
+/// `damping_Ns_per_m` at the far end of the first engaged segment and stays there beyond. The
+/// force has no jump at engagement, and c is smooth between breakpoints (events). A law with no
+/// free zone is engaged everywhere with the full c.
 struct MultilinearSpring {
   std::string name;
   Stroke stroke;
   std::vector<double> stroke_m;   // strictly increasing, at least 2 points [m]
   std::vector<double> force_N;    // [N]
+  double damping_Ns_per_m = 0;    // full damping while engaged [N s/m]
   bool implicit = true;
 };
 
