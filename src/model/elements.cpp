@@ -1,5 +1,16 @@
 // Stage 2: forces of the suspension-type elements (spring-dampers, multilinear springs, windowed
 // dampers), accumulated as a force on each body's CG and a torque about it in body axes.
+//
+// Balance of a two-point element (docs/architecture.md, "Force elements"): the element pulls its
+// points together with +f on a (at a's point) and -f on b (at b's point). Where f is not along
+// r = p_b - p_a (axes fixed in a body frame F: anisotropic stiffness, preload, an axis stroke,
+// damping in rotating axes), that pair alone is a couple r x f acting on nothing: angular momentum
+// would not be conserved. The element's energy depends on the orientation of F too, and the
+// moment that follows from it, -dV/dtheta_F = r x f, acts on the frame body. It balances the
+// pair exactly (p_a x f - p_b x f + r x f = 0) and keeps the conservative part derivable from a
+// potential. For a carbody on its air springs (F = the bogie) it is the P-Delta moment: the
+// carbody's weight reaches the bogie where the carbody has shifted to.
+#include <algorithm>
 #include <cmath>
 
 #include "piecewise_linear.hpp"
@@ -19,6 +30,15 @@ static Vec3 point_velocity_W(const Attachment& a, const Workspace& ws) {
 static void apply_force(const Attachment& a, const Vec3& f_W, Workspace& ws) {
   ws.force_W[a.body] += f_W;
   ws.torque_B[a.body] += a.p_B.cross(ws.R_WB[a.body].transpose() * f_W);
+}
+
+// A two-point element's forces: +f_W on a at its point, -f_W on b at its point, and the moment
+// r x f_W that balances them on the frame body F whose axes the element is measured in.
+static void apply_pair(const Attachment& a, const Attachment& b, int frame_body, const Vec3& r_W, const Vec3& f_W,
+                       Workspace& ws) {
+  apply_force(a, f_W, ws);
+  apply_force(b, -f_W, ws);
+  ws.torque_B[frame_body] += ws.R_WB[frame_body].transpose() * r_W.cross(f_W);
 }
 
 // Unit direction along which the stroke grows, in world axes.
@@ -44,8 +64,24 @@ double stroke_rate(const Stroke& s, const Workspace& ws) {
 // Tension-positive force along the stroke: pulls b towards a.
 static void apply_stroke_force(const Stroke& s, double force_N, Workspace& ws) {
   const Vec3 f_W = force_N * stroke_direction_W(s, ws);
-  apply_force(s.b, -f_W, ws);
-  apply_force(s.a, f_W, ws);
+  if (s.measure == StrokeMeasure::Distance) {  // along r: no couple
+    apply_force(s.b, -f_W, ws);
+    apply_force(s.a, f_W, ws);
+    return;
+  }
+  apply_pair(s.a, s.b, s.frame_body, point_W(s.b, ws) - point_W(s.a, ws), f_W, ws);
+}
+
+// Damping coefficient of a multilinear spring on segment j at stroke s (model.hpp): zero in the
+// free zone, rising linearly over the first engaged segment on either side, full beyond.
+static double engaged_damping(const MultilinearSpring& e, int j, double s) {
+  if (e.damping_Ns_per_m == 0.0) return 0.0;
+  if (e.free_first < 0) return e.damping_Ns_per_m;
+  if (j >= e.free_first && j <= e.free_last) return 0.0;
+  const double s0 = e.stroke_m[j], s1 = e.stroke_m[j + 1];
+  if (j == e.free_first - 1) return e.damping_Ns_per_m * std::clamp((s1 - s) / (s1 - s0), 0.0, 1.0);
+  if (j == e.free_last + 1) return e.damping_Ns_per_m * std::clamp((s - s0) / (s1 - s0), 0.0, 1.0);
+  return e.damping_Ns_per_m;
 }
 
 static bool selected(Part part, bool implicit) {
@@ -62,9 +98,7 @@ static void apply_spring_damper(const SpringDamper& e, size_t k, Workspace& ws) 
   const Vec3 stroke_F = r_F - e.r0_F;
   const Vec3 f_F = e.preload_N + e.stiffness_N_per_m.cwiseProduct(stroke_F) +
                    e.damping_Ns_per_m.cwiseProduct(rdot_F);
-  const Vec3 f_W = R_WF * f_F;
-  apply_force(e.b, -f_W, ws);
-  apply_force(e.a, f_W, ws);
+  apply_pair(e.a, e.b, e.frame_body, r_W, R_WF * f_F, ws);
   ws.sd_force_F[k] = f_F;
   ws.sd_stroke_F[k] = stroke_F;
 }
@@ -90,8 +124,10 @@ void apply_elements(const Model& m, const Modes& modes, Part part, Workspace& ws
   for (size_t k = 0; k < m.multilinear_springs.size(); ++k) {
     const MultilinearSpring& e = m.multilinear_springs[k];
     if (!selected(part, e.implicit)) continue;
+    const int j = modes.ml_segment[k];
     const double s = stroke_value(e.stroke, ws);
-    const double f = law_force(e.stroke_m, e.force_N, modes.ml_segment[k], s);
+    const double c = engaged_damping(e, j, s);
+    const double f = law_force(e.stroke_m, e.force_N, j, s) + (c != 0.0 ? c * stroke_rate(e.stroke, ws) : 0.0);
     apply_stroke_force(e.stroke, f, ws);
     ws.ml_stroke[k] = s;
     ws.ml_force[k] = f;

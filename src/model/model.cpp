@@ -93,6 +93,18 @@ void compile(Model& m) {
       if (!(e.stroke_m[i] > e.stroke_m[i - 1]))
         throw std::invalid_argument("compile: multilinear spring '" + e.name +
                                     "' strokes must increase");
+    if (!(e.damping_Ns_per_m >= 0))
+      throw std::invalid_argument("compile: multilinear spring '" + e.name + "' damping must be >= 0");
+    // Free zone: the longest run of segments with zero force at both ends.
+    e.free_first = e.free_last = -1;
+    for (int j = 0, run = 0, longest = 0; j + 1 < static_cast<int>(n); ++j) {
+      run = e.force_N[j] == 0.0 && e.force_N[j + 1] == 0.0 ? run + 1 : 0;
+      if (run > longest) {
+        longest = run;
+        e.free_first = j - run + 1;
+        e.free_last = j;
+      }
+    }
     m.ml_root_offset.push_back(m.n_roots);
     m.n_roots += static_cast<int>(n) - 2;
   }

@@ -83,10 +83,13 @@ void attach_wheel(model::Model& m, const WheelSite& site, const ContactSetup& se
   wc.contact = setup.wheel_model[side];
   m.wheel_contacts.push_back(wc);
 
-  // Derailment monitor: the wheel origin against the rail top point, both fixed in their bodies.
+  // Derailment monitor at rail level: the bottom of the taping-line circle (the contact level,
+  // where the flange meets the head) against the rail top point, both fixed in their bodies. With
+  // the spin locked, the body-fixed bottom point stays the lowest point of the circle under roll
+  // and yaw; on the axle line instead, wheelset roll alone would add r sin(roll) to dy.
   model::DerailmentMonitor mon;
   mon.name = name;
-  mon.wheel = {site.wheelset_body, wc.wheel_origin_B};
+  mon.wheel = {site.wheelset_body, wc.wheel_origin_B - Vec3(0, 0, setup.wheel[side].nominal_radius)};
   mon.rail = {site.rail_body, rail_frame.p_B};
   mon.lateral_limit_m = p.lateral_limit_m;
   mon.drop_limit_m = p.drop_limit_m;

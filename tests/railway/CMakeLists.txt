@@ -14,3 +14,6 @@ quakerail_add_test(test_single_car SOURCES test_single_car.cpp LIBS quakerail_io
 foreach(case single_car_sine_2Hz single_car_elcentro)
   add_test(NAME test_single_car.check_${case} COMMAND quakerail check ${PROJECT_SOURCE_DIR}/cases/${case}.yaml)
 endforeach()
+
+# The derailment criteria at rail level (issue 14): rigid-body geometry of a rolled wheelset.
+quakerail_add_test(test_derailment_criteria SOURCES test_derailment_criteria.cpp LIBS quakerail_io quakerail_railway quakerail_solve)

@@ -139,6 +139,8 @@ struct MultilinearSpring {
   std::vector<double> force_N;    // [N]
   double damping_Ns_per_m = 0;    // full damping while engaged [N s/m]
   bool implicit = true;
+  // Filled by compile(): first and last segment of the free zone (-1, -1: none).
+  int free_first = -1, free_last = -1;
 };
 
 /// Linear damper (F = c ds/dt, tension positive) whose force is zero while the stroke lies outside the window [lo, hi]
