@@ -160,10 +160,10 @@ const Schema kContactSchema{
 
 const Schema kDerailmentSchema{
     "derailment",
-    "Derailment criteria, per wheel: relative lateral wheel/rail displacement and wheel drop.",
+    "Derailment criteria, per wheel, measured at rail level: the bottom of the wheel's taping-line circle (fixed in the wheelset) against the rail's top point (fixed in the rail), relative to the settled pose; channels `*.dy_rel_m` (lateral) and `*.dz_rel_m` (vertical: wheel lift positive, drop negative).",
     {
-        number("lateral_limit_mm", "mm").min_exclusive(0).def("70").doc("|relative lateral wheel/rail displacement| criterion (seed paper: 70 mm)"),
-        number("drop_limit_mm", "mm").min_exclusive(0).def("50").doc("wheel fallen off the rail: wheel this far below its rail"),
+        number("lateral_limit_mm", "mm").min_exclusive(0).def("70").doc("|relative lateral wheel/rail displacement at rail level| criterion (seed paper: 70 mm)"),
+        number("drop_limit_mm", "mm").min_exclusive(0).def("50").doc("wheel fallen off the rail: relative vertical displacement at rail level below minus this"),
         boolean("stop_at_first").def("false").doc("end the run at the first criterion reached"),
     }};
 

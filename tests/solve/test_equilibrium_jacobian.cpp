@@ -14,8 +14,10 @@ using namespace quakerail;
 
 namespace {
 
-// Three bodies stacked on vertical springs above the ground, tilted springs and a multilinear
-// bump stop included so the pattern has off-diagonal blocks of every kind.
+// Three bodies stacked on vertical springs above the ground, four at the corners of each level
+// (on two diagonal springs alone a body would balance on the hinge line through them, which
+// the elements' moment balance rightly makes unstable under load), and a multilinear bump stop,
+// so the pattern has off-diagonal blocks of every kind.
 model::Model stack_model() {
   model::Model m;
   m.bodies.push_back(test::ground_body("ground"));
@@ -26,11 +28,12 @@ model::Model stack_model() {
     m.bodies.push_back(b);
   }
   for (int i = 0; i < 3; ++i) {
-    for (double side : {-1.0, 1.0}) {
+    for (int corner = 0; corner < 4; ++corner) {
+      const double sx = corner & 1 ? 1.0 : -1.0, sy = corner & 2 ? 1.0 : -1.0;
       model::SpringDamper sd;
-      sd.name = "spring" + std::to_string(i) + (side > 0 ? "L" : "R");
-      sd.a = {i, Vec3(0.3 * side, 0.5 * side, i == 0 ? 0.5 : 0.5)};
-      sd.b = {i + 1, Vec3(0.3 * side, 0.5 * side, -0.5)};
+      sd.name = "spring" + std::to_string(i) + "." + std::to_string(corner);
+      sd.a = {i, Vec3(0.3 * sx, 0.5 * sy, 0.5)};
+      sd.b = {i + 1, Vec3(0.3 * sx, 0.5 * sy, -0.5)};
       sd.frame_body = i;
       sd.stiffness_N_per_m = Vec3(2e5, 3e5, 1e6);
       sd.damping_Ns_per_m = Vec3(1e3, 1e3, 2e4);
@@ -66,9 +69,9 @@ TEST(Equilibrium, StackSpringForcesCarryTheWeight) {
   const double weight_above[3] = {45000 * g, 42000 * g, 40000 * g};
   for (int i = 0; i < 3; ++i) {
     double fz = 0;
-    for (int k = 0; k < 2; ++k) {
-      const auto& sd = m.spring_dampers[2 * i + k];
-      fz += -(ws.R_WB[sd.frame_body] * ws.sd_force_F[2 * i + k]).z();  // push on the upper body
+    for (int k = 0; k < 4; ++k) {
+      const auto& sd = m.spring_dampers[4 * i + k];
+      fz += -(ws.R_WB[sd.frame_body] * ws.sd_force_F[4 * i + k]).z();  // push on the upper body
     }
     if (i == 2) fz += -ws.ml_force[0] * (ws.R_WB[2] * Vec3::UnitZ()).z();
     EXPECT_NEAR(fz / weight_above[i], 1.0, 1e-9) << "level " << i;
