@@ -1,5 +1,6 @@
 // Declarative case-file schema: builders, Document (load + --set), validate, View, Markdown.
 #include "quakerail/io/schema.hpp"
+#include "yaml_helpers.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -16,6 +17,9 @@
 #include <stdexcept>
 
 namespace quakerail::io {
+
+using detail::find_value;
+using detail::join_path;
 
 // ---- Schema and field builders ----
 
@@ -58,10 +62,6 @@ static std::string num(double v) {
   char buf[32];
   auto r = std::to_chars(buf, buf + sizeof buf, v);
   return std::string(buf, r.ptr);
-}
-
-static std::string join_path(const std::string& parent, std::string_view key) {
-  return parent.empty() ? std::string(key) : parent + "." + std::string(key);
 }
 
 static std::string lower(std::string_view s) {
@@ -186,212 +186,6 @@ static bool parse_bool(const YAML::Node& n, bool* out) {
   if (l != "true" && l != "false") return false;
   *out = l == "true";
   return true;
-}
-
-// ---- Document: loading and --set overrides ----
-
-// Throws one InputError. The issue is built field by field: brace-initialising it inside a throw
-// expression trips a GCC 12 -Wmaybe-uninitialized false positive at -O3.
-[[noreturn]] static void throw_issue(const std::string& file, int line, int column, std::string key,
-                                     std::string message) {
-  InputIssue issue;
-  issue.where = {file, line, column};
-  issue.key = std::move(key);
-  issue.message = std::move(message);
-  throw InputError(std::move(issue));
-}
-
-Document Document::load_string(const std::string& text, const std::string& name) {
-  Document d;
-  d.file_ = name;
-  try {
-    d.root_ = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw_issue(name, e.mark.line + 1, e.mark.column + 1, "", "YAML syntax: " + e.msg);
-  }
-  return d;
-}
-
-Document Document::load_file(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec))
-    throw_issue(path, 0, 0, "",
-                "case file not found (working directory: " +
-                    std::filesystem::current_path(ec).string() + ")");
-  if (std::filesystem::is_directory(path, ec))
-    throw_issue(path, 0, 0, "", "expected a case file, got a directory");
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-    throw_issue(path, 0, 0, "", "cannot read case file: " + std::string(std::strerror(errno)));
-  std::stringstream text;
-  text << in.rdbuf();
-  return load_string(text.str(), path);
-}
-
-// True if `node` is `tree` or one of its descendants.
-static bool contains(const YAML::Node& tree, const YAML::Node& node) {
-  if (tree.is(node)) return true;
-  if (tree.IsSequence())
-    for (const auto& e : tree)
-      if (contains(e, node)) return true;
-  if (tree.IsMap())
-    for (const auto& kv : tree)
-      if (contains(kv.second, node)) return true;
-  return false;
-}
-
-const Document::Override* Document::find_override(const YAML::Node& node) const {
-  if (!node.IsDefined()) return nullptr;
-  for (auto o = overrides_.rbegin(); o != overrides_.rend(); ++o) {
-    if (contains(o->value, node)) return &*o;
-    for (const auto& c : o->created)
-      if (c.is(node)) return &*o;
-  }
-  return nullptr;
-}
-
-bool Document::overridden(const YAML::Node& node) const { return find_override(node) != nullptr; }
-
-SourceLocation Document::location(const YAML::Node& node) const {
-  if (const Override* o = find_override(node)) return {o->text, 0, 0};
-  if (!node.IsDefined() || node.Mark().is_null()) return {file_, 0, 0};
-  return {file_, node.Mark().line + 1, node.Mark().column + 1};
-}
-
-// One step of an override path: a map key / element name, or a list index.
-struct Step {
-  std::string name;
-  bool is_index = false;
-  std::size_t index = 0;
-};
-
-// "bodies[1].mass_kg" -> bodies, [1], mass_kg. Returns false on malformed paths.
-static bool parse_path(std::string_view key, std::vector<Step>* steps) {
-  std::size_t i = 0;
-  while (i <= key.size()) {
-    std::size_t end = key.find_first_of(".[", i);
-    if (end == std::string_view::npos) end = key.size();
-    if (end == i) return false;
-    steps->push_back({std::string(key.substr(i, end - i))});
-    i = end;
-    while (i < key.size() && key[i] == '[') {
-      std::size_t close = key.find(']', i);
-      if (close == std::string_view::npos) return false;
-      Step s{"", true, 0};
-      auto r = std::from_chars(key.data() + i + 1, key.data() + close, s.index);
-      if (close == i + 1 || r.ptr != key.data() + close) return false;
-      steps->push_back(s);
-      i = close + 1;
-    }
-    if (i == key.size()) return true;
-    if (key[i] != '.') return false;
-    ++i;
-  }
-  return false;
-}
-
-// The value node of `key` in a map, if present (first occurrence).
-static std::optional<YAML::Node> find_value(YAML::Node map, std::string_view key) {
-  if (!map.IsMap()) return std::nullopt;
-  for (auto kv : map)
-    if (kv.first.IsScalar() && kv.first.Scalar() == key) return kv.second;
-  return std::nullopt;
-}
-
-// The element of a list whose `name` is `name`; lists the names present if there is none.
-static std::optional<YAML::Node> find_named(YAML::Node list, const std::string& name,
-                                            std::string* names) {
-  for (auto e : list) {
-    auto n = find_value(e, "name");
-    if (!n || !n->IsScalar()) continue;
-    if (n->Scalar() == name) return e;
-    *names += (names->empty() ? "`" : ", `") + n->Scalar() + "`";
-  }
-  return std::nullopt;
-}
-
-void Document::apply_override(const std::string& assignment) {
-  const std::string text = "--set " + assignment;
-  auto fail = [&](const std::string& key, const std::string& message) {
-    throw_issue(text, 0, 0, key, message);
-  };
-
-  // Split KEY=VALUE and parse both parts.
-  std::size_t eq = assignment.find('=');
-  std::string key = eq == std::string::npos ? assignment : assignment.substr(0, eq);
-  key.erase(0, key.find_first_not_of(" \t"));
-  key.erase(key.find_last_not_of(" \t") + 1);
-  std::vector<Step> steps;
-  if (eq == std::string::npos || key.empty() || !parse_path(key, &steps))
-    fail("", "expected KEY=VALUE with KEY a dotted path such as solver.rtol or bodies[1].mass_kg");
-  Override o{text, {}, {}};
-  try {
-    o.value = YAML::Load(assignment.substr(eq + 1));
-  } catch (const YAML::ParserException& e) {
-    fail(key, "VALUE is not valid YAML: " + e.msg);
-  }
-
-  // Walk the path, creating maps for absent keys; `cur` is rebound with reset(), never assigned.
-  if (!root_.IsMap() && !root_.IsNull()) fail(key, "the document is not a map");
-  if (root_.IsNull()) root_.reset(YAML::Node(YAML::NodeType::Map));
-  YAML::Node cur;
-  cur.reset(root_);
-  std::string path;
-  for (std::size_t i = 0; i < steps.size(); ++i) {
-    const Step& s = steps[i];
-    const bool last = i + 1 == steps.size();
-    std::optional<YAML::Node> next;
-    if (s.is_index) {
-      if (!cur.IsSequence()) fail(key, "`" + path + "` is not a list, so it cannot be indexed");
-      if (s.index >= cur.size())
-        fail(key, "index " + std::to_string(s.index) + " out of range: `" + path + "` has " +
-                      std::to_string(cur.size()) + " elements");
-      next = cur[s.index];
-      path += "[" + std::to_string(s.index) + "]";
-    } else if (cur.IsSequence()) {
-      std::string names;
-      next = find_named(cur, s.name, &names);
-      if (!next)
-        fail(key, "no element of `" + path + "` has name `" + s.name + "`" +
-                      (names.empty() ? "" : " (names: " + names + ")"));
-      path = join_path(path, s.name);
-    } else if (cur.IsMap() || cur.IsNull()) {
-      next = find_value(cur, s.name);
-      path = join_path(path, s.name);
-      if (!next && last) {
-        cur[s.name] = o.value;
-        break;
-      }
-      if (!next && steps[i + 1].is_index)
-        fail(key, "`" + path + "` is not in the document, so it cannot be indexed");
-      if (!next) {
-        YAML::Node created(YAML::NodeType::Map);
-        cur[s.name] = created;
-        o.created.push_back(created);
-        next = created;
-      }
-    } else {
-      fail(key, "`" + path + "` is a value, not a map");
-    }
-    if (last) {
-      *next = o.value;  // Node::operator= rebinds the entry in its parent to the new value
-      break;
-    }
-    cur.reset(*next);
-  }
-  overrides_.push_back(std::move(o));
-}
-
-void Document::apply_overrides(const std::vector<std::string>& assignments) {
-  std::vector<InputIssue> issues;
-  for (const auto& a : assignments) {
-    try {
-      apply_override(a);
-    } catch (const InputError& e) {
-      issues.insert(issues.end(), e.issues().begin(), e.issues().end());
-    }
-  }
-  if (!issues.empty()) throw InputError(std::move(issues));
 }
 
 // ---- Validation: one recursive walk that records every issue ----

@@ -124,8 +124,9 @@ FieldBuilder any(std::string key);
 class Document {
  public:
   /// Reads and parses a YAML file. Throws InputError naming the file if it is missing or
-  /// unreadable, or with file:line:column if the YAML is malformed.
-  static Document load_file(const std::string& path);
+  /// unreadable, or with file:line:column if the YAML is malformed. `what` names the kind of
+  /// file in those messages ("case file", "vehicle file").
+  static Document load_file(const std::string& path, const std::string& what = "case file");
 
   /// Parses YAML text; `name` stands in for the file name in messages.
   static Document load_string(const std::string& text, const std::string& name);
@@ -148,11 +149,21 @@ class Document {
   /// Applies every override, then throws one InputError listing all that failed, if any.
   void apply_overrides(const std::vector<std::string>& assignments);
 
+  /// Merges the root map of `included` (a document parsed from another file, e.g. a vehicle
+  /// file) under the map at the top-level key `key` of this document, as defaults: a key this
+  /// document already has wins, maps present in both are merged key by key (recursively), and
+  /// every other node of `included` is added. location() names `included`'s file for the merged
+  /// nodes, so validation reports them at that file's line and column. Apply the `--set`
+  /// overrides before merging (they then win over the included file too). Throws InputError at
+  /// `included`'s root if it is neither a map nor empty, or at `key` if that is not a map here.
+  void merge_under(const std::string& key, Document&& included);
+
   const YAML::Node& root() const { return root_; }
   const std::string& file() const { return file_; }
 
-  /// Where a node came from: file:line:column (1-based) for parsed nodes, or
-  /// {"--set KEY=VALUE", 0, 0} for nodes written by apply_override. {file(), 0, 0} if unknown.
+  /// Where a node came from: file:line:column (1-based) for parsed nodes (of the included file
+  /// for nodes merged by merge_under), or {"--set KEY=VALUE", 0, 0} for nodes written by
+  /// apply_override. {file(), 0, 0} if unknown.
   SourceLocation location(const YAML::Node& node) const;
 
   /// True if apply_override wrote the node: a VALUE, a part of one, or a map created on a path.
@@ -167,9 +178,16 @@ class Document {
   };
   const Override* find_override(const YAML::Node& node) const;
 
+  struct Included {
+    std::string file;  ///< the included file, for locations
+    YAML::Node root;   ///< its parsed root (searched with its children)
+  };
+  const Included* find_included(const YAML::Node& node) const;
+
   std::string file_;
   YAML::Node root_;
   std::vector<Override> overrides_;
+  std::vector<Included> included_;
 };
 
 /// Checks the whole document against the schema and returns every problem found (empty = valid):
