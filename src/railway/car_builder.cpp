@@ -31,6 +31,11 @@ void check_parameters(const Model& m, const VehicleParameters& v, const TrackPar
   const auto& g = v.geometry;
   require(g.wheel_radius_m > 0 && g.wheelbase_m > 0 && g.car_length_m > 0, "lengths must be > 0");
   require(g.bogie_centre_distance_m > g.wheelbase_m, "bogie centre distance must exceed the wheelbase");
+  for (const StopperLaw* s : {&v.stoppers.carbody_bogie_lateral, &v.stoppers.axle_box_lateral, &v.stoppers.secondary_vertical}) {
+    bool ok = s->stroke_m.size() >= 2 && s->force_N.size() == s->stroke_m.size() && s->stroke_m[0] > 0;
+    for (size_t i = 1; ok && i < s->stroke_m.size(); ++i) ok = s->stroke_m[i] > s->stroke_m[i - 1];
+    require(ok, "a stopper table needs >= 2 points, as many forces as strokes, strokes increasing from a gap > 0");
+  }
   require(t.rail_piece_length_m > 0 && t.fastener_spacing_m > 0 && t.rail_mass_per_length_kg_per_m > 0 &&
               t.rail_density_kg_per_m3 > 0 && t.rail_height_m > 0 && t.rail_foot_width_m > 0,
           "rail and fastener dimensions must be > 0");
@@ -76,9 +81,11 @@ struct Builder {
     m.spring_dampers.push_back(e);
   }
 
-  // Stopper: free within +-gap along axis_F of `frame`, then k per metre of further stroke.
+  // Stopper along axis_F of `frame`: the law mirrored for negative strokes (free within +-gap,
+  // then the table; beyond the end points the model extends the end segments), with its
+  // damping while engaged.
   void stopper(const std::string& name, int a, int b, const Vec3& p_W, int frame, const Vec3& axis_F,
-               double gap_m, double k_N_per_m) {
+               const StopperLaw& law) {
     model::MultilinearSpring e;
     e.name = prefix + name;
     e.stroke.a = at(a, p_W);
@@ -86,9 +93,14 @@ struct Builder {
     e.stroke.measure = model::StrokeMeasure::Axis;
     e.stroke.frame_body = frame;
     e.stroke.axis_F = axis_F;
-    constexpr double kSpan_m = 1.0;  // end points; the law extends linearly beyond them
-    e.stroke_m = {-gap_m - kSpan_m, -gap_m, gap_m, gap_m + kSpan_m};
-    e.force_N = {-k_N_per_m * kSpan_m, 0.0, 0.0, k_N_per_m * kSpan_m};
+    const size_t n = law.stroke_m.size();
+    for (size_t i = n; i-- > 0;) {
+      e.stroke_m.push_back(-law.stroke_m[i]);
+      e.force_N.push_back(-law.force_N[i]);
+    }
+    e.stroke_m.insert(e.stroke_m.end(), law.stroke_m.begin(), law.stroke_m.end());
+    e.force_N.insert(e.force_N.end(), law.force_N.begin(), law.force_N.end());
+    e.damping_Ns_per_m = law.damping_Ns_per_m;
     m.multilinear_springs.push_back(e);
   }
 };
@@ -157,7 +169,7 @@ void add_primary(Builder& B, const VehicleParameters& v, double g, const Station
       B.spring(bogie_name(k / 2) + ".primary." + where, ws, bg, p_W, bg, v.primary.stiffness_N_per_m,
                v.primary.damping_Ns_per_m, Vec3(0, 0, -load_N));
       B.stopper(bogie_name(k / 2) + ".axle_box_stopper." + where, bg, ws, p_W, bg, Vec3::UnitY(),
-                v.stoppers.axle_box_lateral_gap_m, v.stoppers.axle_box_lateral_N_per_m);
+                v.stoppers.axle_box_lateral);
     }
   }
 }
@@ -179,16 +191,15 @@ void add_secondary(Builder& B, const VehicleParameters& v, double g, const Stati
       const Vec3 p_air_W(x, sg * sec.half_span_m, h);
       B.spring(name + "air_spring." + side, bg, cb, p_air_W, bg, sec.stiffness_N_per_m, sec.damping_Ns_per_m,
                Vec3(0, 0, -load_N));
-      B.stopper(name + "bump_stop." + side, bg, cb, p_air_W, bg, Vec3::UnitZ(), v.stoppers.secondary_vertical_gap_m,
-                v.stoppers.secondary_vertical_N_per_m);
+      B.stopper(name + "bump_stop." + side, bg, cb, p_air_W, bg, Vec3::UnitZ(), v.stoppers.secondary_vertical);
       B.spring(name + "lateral_damper." + side, bg, cb, p_air_W, bg, Vec3::Zero(),
                Vec3(0, sec.lateral_damper_Ns_per_m, 0));
       // Yaw damper: longitudinal, linear (the blow-off branch is not modelled; docs).
       B.spring(name + "yaw_damper." + side, bg, cb, Vec3(x, sg * sec.yaw_damper_half_span_m, h), bg, Vec3::Zero(),
                Vec3(sec.yaw_damper_Ns_per_m, 0, 0));
     }
-    // Traction rod: longitudinal link at the bogie CG height.
-    B.spring(name + "traction_rod", bg, cb, Vec3(x, 0, v.geometry.bogie_cg_height_m), bg,
+    // Traction rod: longitudinal link at its own height.
+    B.spring(name + "traction_rod", bg, cb, Vec3(x, 0, v.geometry.traction_rod_height_m), bg,
              Vec3(sec.traction_rod_N_per_m, 0, 0), Vec3::Zero());
     // Anti-roll bar as its exact linear stiffness: vertical links k at +-b and -2k at the centre,
     // so relative roll sees 2 k b^2 = K and relative bounce sees k + k - 2k = 0.
@@ -200,9 +211,9 @@ void add_secondary(Builder& B, const VehicleParameters& v, double g, const Stati
                  Vec3::Zero());
       B.spring(name + "anti_roll.centre", bg, cb, Vec3(x, 0, h), bg, Vec3(0, 0, -2 * k), Vec3::Zero());
     }
-    // Carbody-bogie lateral stopper at the bogie centre.
-    B.stopper("carbody_" + bogie_name(j) + ".lateral_stopper", bg, cb, Vec3(x, 0, h), bg, Vec3::UnitY(),
-              v.stoppers.carbody_bogie_lateral_gap_m, v.stoppers.carbody_bogie_lateral_N_per_m);
+    // Carbody-bogie lateral stopper at the bogie centre, at its own height.
+    B.stopper("carbody_" + bogie_name(j) + ".lateral_stopper", bg, cb, Vec3(x, 0, v.geometry.lateral_stopper_height_m), bg,
+              Vec3::UnitY(), v.stoppers.carbody_bogie_lateral);
   }
 }
 

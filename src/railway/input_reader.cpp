@@ -34,6 +34,41 @@ RigidBodyParameters read_rigid_body(const io::View& v, Issues& issues) {
   return b;
 }
 
+// A stopper table `<name>_stroke_m` / `<name>_force_N` and its damping, with the checks of a
+// mirrored gap law: >= 2 points, strokes strictly increasing from a gap > 0, force 0 at the gap,
+// forces non-decreasing.
+StopperLaw read_stopper(const io::View& v, const std::string& name, Issues& issues) {
+  StopperLaw law{v.numbers(name + "_stroke_m"), v.numbers(name + "_force_N"),
+                 v.number(name + "_damping_Ns_per_m")};
+  const std::string sk = name + "_stroke_m", fk = name + "_force_N";
+  const auto& s = law.stroke_m;
+  const auto& f = law.force_N;
+  if (s.size() < 2) {
+    issues.check(false, v, sk, "needs at least 2 points (the gap and one more), got " + std::to_string(s.size()));
+    return law;
+  }
+  if (f.size() != s.size()) {
+    issues.check(false, v, fk, "needs as many values as " + sk + " (" + std::to_string(s.size()) + "), got " +
+                                   std::to_string(f.size()));
+    return law;
+  }
+  issues.check(s[0] > 0, v, sk, "the first stroke is the free gap and must be > 0 m, got " + num(s[0]));
+  for (size_t i = 1; i < s.size(); ++i)
+    if (!(s[i] > s[i - 1])) {
+      issues.check(false, v, sk, "strokes must increase strictly: point " + std::to_string(i) + " (" + num(s[i]) +
+                                     " m) is not above point " + std::to_string(i - 1) + " (" + num(s[i - 1]) + " m)");
+      break;
+    }
+  issues.check(f[0] == 0, v, fk, "the force at the gap (first point) must be 0 N, got " + num(f[0]));
+  for (size_t i = 1; i < f.size(); ++i)
+    if (f[i] < f[i - 1]) {
+      issues.check(false, v, fk, "forces must not decrease: point " + std::to_string(i) + " (" + num(f[i]) +
+                                     " N) is below point " + std::to_string(i - 1) + " (" + num(f[i - 1]) + " N)");
+      break;
+    }
+  return law;
+}
+
 }  // namespace
 
 VehicleParameters read_vehicle(const io::View& root) {
@@ -59,12 +94,9 @@ VehicleParameters read_vehicle(const io::View& root) {
   p.secondary.anti_roll_Nm_per_rad = se.number("anti_roll_Nm_per_rad");
   p.secondary.anti_roll_half_span_m = se.number("anti_roll_half_span_m");
   const io::View st = root.map("stoppers");
-  p.stoppers.carbody_bogie_lateral_gap_m = st.number("carbody_bogie_lateral_gap_m");
-  p.stoppers.carbody_bogie_lateral_N_per_m = st.number("carbody_bogie_lateral_N_per_m");
-  p.stoppers.axle_box_lateral_gap_m = st.number("axle_box_lateral_gap_m");
-  p.stoppers.axle_box_lateral_N_per_m = st.number("axle_box_lateral_N_per_m");
-  p.stoppers.secondary_vertical_gap_m = st.number("secondary_vertical_gap_m");
-  p.stoppers.secondary_vertical_N_per_m = st.number("secondary_vertical_N_per_m");
+  p.stoppers.carbody_bogie_lateral = read_stopper(st, "carbody_bogie_lateral", issues);
+  p.stoppers.axle_box_lateral = read_stopper(st, "axle_box_lateral", issues);
+  p.stoppers.secondary_vertical = read_stopper(st, "secondary_vertical", issues);
 
   // Geometry, with the orderings a car needs.
   const io::View ge = root.map("geometry");
@@ -76,6 +108,8 @@ VehicleParameters read_vehicle(const io::View& root) {
   g.carbody_cg_height_m = ge.number("carbody_cg_height_m");
   g.bogie_cg_height_m = ge.number("bogie_cg_height_m");
   g.secondary_height_m = ge.number("secondary_height_m");
+  g.lateral_stopper_height_m = ge.number("lateral_stopper_height_m");
+  g.traction_rod_height_m = ge.number("traction_rod_height_m");
   issues.check(g.wheelbase_m < g.bogie_centre_distance_m, ge, "wheelbase_m",
                "must be shorter than bogie_centre_distance_m (" + num(g.bogie_centre_distance_m) +
                    " m), or the bogies overlap");

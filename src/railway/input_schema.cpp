@@ -13,16 +13,23 @@ using io::enumeration;
 using io::map;
 using io::map_list;
 using io::number;
+using io::number_list;
 using io::Schema;
 using io::string;
 using io::vec3;
 
 std::string v3(const Vec3& v) { return "[" + num(v.x()) + ", " + num(v.y()) + ", " + num(v.z()) + "]"; }
 
+std::string list(const std::vector<double>& v) {
+  std::string s;
+  for (double x : v) s += (s.empty() ? "[" : ", ") + num(x);
+  return s + "]";
+}
+
 Schema rigid_body_schema(const std::string& name, const std::string& doc, const RigidBodyParameters& d,
-                         const std::string& inertia_source) {
+                         const std::string& mass_source, const std::string& inertia_source) {
   return {name, doc, {
-      number("mass_kg", "kg").min_exclusive(0).def(num(d.mass_kg)).doc("mass [pub: CRH6 EMU]"),
+      number("mass_kg", "kg").min_exclusive(0).def(num(d.mass_kg)).doc("mass [" + mass_source + "]"),
       vec3("inertia_kgm2", "kg*m^2").min_exclusive(0).def(v3(d.inertia_kgm2))
           .doc("principal moments Ixx, Iyy, Izz about the CG, body axes [" + inertia_source + "]"),
   }};
@@ -61,69 +68,81 @@ RailwaySchemas::RailwaySchemas() {
   const VehicleParameters v;
   const TrackParameters t;
 
-  // Vehicle.
-  carbody = rigid_body_schema("carbody", "Carbody (Free6 body).", v.carbody, "pub: CRH6 EMU");
-  bogie = rigid_body_schema("bogie", "Bogie frame, one of two (Free6 bodies).", v.bogie, "pub: CRH6 EMU");
+  // Vehicle (defaults: the Shinkansen-class reference car; labels as in parameters.hpp).
+  carbody = rigid_body_schema("carbody", "Carbody (Free6 body).", v.carbody, "pub: CRH380A file", "pub: CRH380A file");
+  bogie = rigid_body_schema("bogie", "Bogie frame, one of two (Free6 bodies).", v.bogie, "pub: CRH380A file",
+                            "pub: CRH380A file");
   wheelset = rigid_body_schema("wheelset", "Wheelset, one of four (Wheelset5 bodies: spin about the axle locked).",
-                               v.wheelset, "pub: CRH6 EMU Ixx = Izz; assumed Iyy (spin, locked; not published)");
+                               v.wheelset, "pub: CRH380A file", "pub: CRH380A file; Iyy is the (locked) spin");
   primary = {"primary", "Primary suspension: one linear spring-damper per axle box (8 per car), bogie-frame axes, at the wheelset centre height.", {
       vec3("stiffness_N_per_m", "N/m").min(0).def(v3(v.primary.stiffness_N_per_m))
-          .doc("kx, ky, kz per axle box [pub: generic HSR set, Math. Probl. Eng. 2019, 7163732]"),
+          .doc("kx, ky, kz per axle box [derived: CRH380A file, coil springs (0.98, 0.98, 1.176 MN/m) in parallel with the axle-box arm bushing (kx 13.72, ky 5.52 MN/m)]"),
       vec3("damping_Ns_per_m", "N*s/m").min(0).def(v3(v.primary.damping_Ns_per_m))
-          .doc("cx, cy, cz per axle box [pub: same set cy, cz; assumed cx = 0]"),
+          .doc("cx, cy, cz per axle box [pub: CRH380A file cz, low-speed branch, linear; assumed cy (generic HSR value), cx = 0]"),
       number("half_span_m", "m").min_exclusive(0).def(num(v.primary.half_span_m))
-          .doc("lateral half-span of the axle boxes [pub: same set]"),
+          .doc("lateral half-span of the axle boxes [pub: CRH380A file]"),
   }};
-  secondary = {"secondary", "Secondary suspension: two air springs per bogie (3-axis spring-dampers) with a lateral damper and a bump stop beside each, two yaw dampers, a traction rod and an anti-roll bar per bogie; all at the secondary level except the traction rod (bogie CG height).", {
+  secondary = {"secondary", "Secondary suspension: two air springs per bogie (3-axis spring-dampers) with a lateral damper and a bump stop beside each, two yaw dampers, a traction rod and an anti-roll bar per bogie; all at the secondary level except the traction rod (geometry.traction_rod_height_m).", {
       vec3("stiffness_N_per_m", "N/m").min(0).def(v3(v.secondary.stiffness_N_per_m))
-          .doc("kx, ky, kz per air spring [pub: generic HSR set]"),
+          .doc("kx, ky, kz per air spring [pub: CRH380A file]"),
       vec3("damping_Ns_per_m", "N*s/m").min(0).def(v3(v.secondary.damping_Ns_per_m))
-          .doc("cx, cy, cz per air spring [pub: same set cz]"),
+          .doc("cx, cy, cz per air spring [pub: CRH380A file cz]"),
       number("half_span_m", "m").min_exclusive(0).def(num(v.secondary.half_span_m))
-          .doc("lateral half-span of the air springs [pub: same set]"),
+          .doc("lateral half-span of the air springs [pub: CRH380A file]"),
       number("lateral_damper_Ns_per_m", "N*s/m").min(0).def(num(v.secondary.lateral_damper_Ns_per_m))
-          .doc("secondary lateral damper, one beside each air spring [pub: same set cy]"),
+          .doc("secondary lateral damper, per damper, one beside each air spring [pub: CRH380A file, low-speed branch, linear; assumed: 2 per bogie]"),
       number("yaw_damper_Ns_per_m", "N*s/m").min(0).def(num(v.secondary.yaw_damper_Ns_per_m))
-          .doc("bogie yaw damper, linear (low-speed branch; blow-off not modelled) [pub: same set]"),
+          .doc("bogie yaw damper, linear [derived: equal-energy linearisation of the CRH380A file's blow-off characteristic at an assumed 0.05 m/s; docs/vehicle_model.md]"),
       number("yaw_damper_half_span_m", "m").min_exclusive(0).def(num(v.secondary.yaw_damper_half_span_m))
-          .doc("lateral half-span of the yaw dampers [pub: same set]"),
+          .doc("lateral half-span of the yaw dampers [pub: CRH380A file]"),
       number("traction_rod_N_per_m", "N/m").min(0).def(num(v.secondary.traction_rod_N_per_m))
-          .doc("longitudinal carbody-bogie link per bogie [assumed: typical 5-20 MN/m]"),
+          .doc("longitudinal carbody-bogie link per bogie [pub: CRH380A file]"),
       number("anti_roll_Nm_per_rad", "N*m/rad").min(0).def(num(v.secondary.anti_roll_Nm_per_rad))
-          .doc("anti-roll bar per bogie, carbody-bogie relative roll; 0 = none [assumed]"),
+          .doc("anti-roll bar per bogie, carbody-bogie relative roll; 0 = none [pub: CRH380A file]"),
       number("anti_roll_half_span_m", "m").min_exclusive(0).def(num(v.secondary.anti_roll_half_span_m))
           .doc("lateral half-span of the anti-roll bar links [assumed]"),
   }};
-  stoppers = {"stoppers", "Stoppers and bump stops: free within +-gap, then linear hardening (multilinear springs; engagement is an event).", {
-      number("carbody_bogie_lateral_gap_m", "m").min_exclusive(0).def(num(v.stoppers.carbody_bogie_lateral_gap_m))
-          .doc("carbody-bogie lateral stopper free gap, one per bogie [assumed]"),
-      number("carbody_bogie_lateral_N_per_m", "N/m").min(0).def(num(v.stoppers.carbody_bogie_lateral_N_per_m))
-          .doc("its stiffness beyond the gap [assumed]"),
-      number("axle_box_lateral_gap_m", "m").min_exclusive(0).def(num(v.stoppers.axle_box_lateral_gap_m))
-          .doc("axle-box lateral stopper free gap, per axle box [assumed]"),
-      number("axle_box_lateral_N_per_m", "N/m").min(0).def(num(v.stoppers.axle_box_lateral_N_per_m))
-          .doc("its stiffness beyond the gap, per axle box [assumed]"),
-      number("secondary_vertical_gap_m", "m").min_exclusive(0).def(num(v.stoppers.secondary_vertical_gap_m))
-          .doc("air-spring vertical bump stop free gap (both ways), per air spring [assumed]"),
-      number("secondary_vertical_N_per_m", "N/m").min(0).def(num(v.stoppers.secondary_vertical_N_per_m))
-          .doc("its stiffness beyond the gap, per air spring [assumed]"),
+  const auto& s = v.stoppers;
+  stoppers = {"stoppers", "Stoppers and bump stops, each a force-stroke table for positive strokes, mirrored for negative ones: `<name>_stroke_m` strictly increasing, its first point the free gap (> 0) where `<name>_force_N` is 0, forces non-decreasing; beyond the last point the last slope continues. A linear stopper is the two points [gap, gap + 1] -> [0, k]. Every breakpoint is an event; `<name>_damping_Ns_per_m` acts while engaged (docs/vehicle_model.md).", {
+      number_list("carbody_bogie_lateral_stroke_m", "m").min(0).def(list(s.carbody_bogie_lateral.stroke_m))
+          .doc("carbody-bogie lateral stopper, one per bogie: strokes of the table [pub: CRH380A file, gap 20 mm, progressive]"),
+      number_list("carbody_bogie_lateral_force_N", "N").min(0).def(list(s.carbody_bogie_lateral.force_N))
+          .doc("its forces [pub: CRH380A file]"),
+      number("carbody_bogie_lateral_damping_Ns_per_m", "N*s/m").min(0).def(num(s.carbody_bogie_lateral.damping_Ns_per_m))
+          .doc("its damping while engaged [assumed: ~10 % of critical, half carbody on the end slope]"),
+      number_list("axle_box_lateral_stroke_m", "m").min(0).def(list(s.axle_box_lateral.stroke_m))
+          .doc("axle-box lateral stopper, per axle box: strokes [assumed: gap 10 mm, then 10 MN/m]"),
+      number_list("axle_box_lateral_force_N", "N").min(0).def(list(s.axle_box_lateral.force_N))
+          .doc("its forces [assumed]"),
+      number("axle_box_lateral_damping_Ns_per_m", "N*s/m").min(0).def(num(s.axle_box_lateral.damping_Ns_per_m))
+          .doc("its damping while engaged [assumed: ~10 % of critical, half a wheelset]"),
+      number_list("secondary_vertical_stroke_m", "m").min(0).def(list(s.secondary_vertical.stroke_m))
+          .doc("air-spring vertical bump stop, per air spring, both ways: strokes [pub: CRH380A file (earlier version) 25, 45 mm; assumed: free to 20 mm]"),
+      number_list("secondary_vertical_force_N", "N").min(0).def(list(s.secondary_vertical.force_N))
+          .doc("its forces [pub: CRH380A file (earlier version)]"),
+      number("secondary_vertical_damping_Ns_per_m", "N*s/m").min(0).def(num(s.secondary_vertical.damping_Ns_per_m))
+          .doc("its damping while engaged [assumed: ~10 % of critical, quarter carbody on the end slope]"),
   }};
   const auto& g = v.geometry;
   geometry = {"geometry", "Car geometry; heights above rail top, longitudinal positions from the car centre.", {
       number("car_length_m", "m").min_exclusive(0).def(num(g.car_length_m)).doc("car length over the body [pub]"),
       number("bogie_centre_distance_m", "m").min_exclusive(0).def(num(g.bogie_centre_distance_m))
-          .doc("distance between the bogie centres [pub: Wu & Yang 2003; CRH6]"),
-      number("wheelbase_m", "m").min_exclusive(0).def(num(g.wheelbase_m)).doc("bogie wheelbase [pub]"),
+          .doc("distance between the bogie centres [pub: CRH380A file; Wu & Yang 2003]"),
+      number("wheelbase_m", "m").min_exclusive(0).def(num(g.wheelbase_m)).doc("bogie wheelbase [pub: CRH380A file]"),
       number("wheel_radius_m", "m").min_exclusive(0).def(num(g.wheel_radius_m))
-          .doc("nominal rolling radius; wheelset centres at this height [pub: 860 mm wheels]"),
+          .doc("nominal rolling radius; wheelset centres at this height [pub: CRH380A file]"),
       number("carbody_cg_height_m", "m").min_exclusive(0).def(num(g.carbody_cg_height_m))
-          .doc("carbody CG above rail top [pub: CRH6 EMU]"),
+          .doc("carbody CG above rail top [pub: CRH380A file]"),
       number("bogie_cg_height_m", "m").min_exclusive(0).def(num(g.bogie_cg_height_m))
-          .doc("bogie CG above rail top [derived: wheel radius + 0.148 m, generic HSR set]"),
+          .doc("bogie CG above rail top [pub: CRH380A file]"),
       number("secondary_height_m", "m").min_exclusive(0).def(num(g.secondary_height_m))
-          .doc("level of air springs, lateral/yaw dampers, stoppers, anti-roll links [derived: bogie CG + 0.162 m, generic HSR set]"),
+          .doc("level of air springs, bump stops, lateral/yaw dampers, anti-roll links [derived: CRH380A file, mid-plane of the air springs, 0.80-1.00 m]"),
+      number("lateral_stopper_height_m", "m").min_exclusive(0).def(num(g.lateral_stopper_height_m))
+          .doc("height of the carbody-bogie lateral stoppers [pub: CRH380A file]"),
+      number("traction_rod_height_m", "m").min_exclusive(0).def(num(g.traction_rod_height_m))
+          .doc("height of the traction rods [derived: CRH380A file, mean of the rod ends 0.38 and 0.3975 m]"),
   }};
-  vehicle = {"vehicle", "A Shinkansen-class car: carbody, 2 bogie frames, 4 wheelsets and the suspension between them. Every key is optional; defaults are the published/assumed set of docs/vehicle_model.md.", {
+  const std::vector<io::Field> vehicle_fields = {
       map("carbody", &carbody).doc("carbody mass and inertia"),
       map("bogie", &bogie).doc("bogie-frame mass and inertia"),
       map("wheelset", &wheelset).doc("wheelset mass and inertia"),
@@ -131,7 +150,11 @@ RailwaySchemas::RailwaySchemas() {
       map("secondary", &secondary).doc("secondary suspension (air springs, dampers, links)"),
       map("stoppers", &stoppers).doc("stoppers and bump stops"),
       map("geometry", &geometry).doc("lengths and heights"),
-  }};
+  };
+  vehicle = {"vehicle file", "A vehicle parameter file (cases/data/vehicles/): the keys of a case's `vehicle` map except `file`. Every key is optional; defaults are the Shinkansen-class reference car (docs/vehicle_model.md).", vehicle_fields};
+  vehicle_case = {"vehicle", "A Shinkansen-class car: carbody, 2 bogie frames, 4 wheelsets and the suspension between them. `file` names a vehicle file whose keys are the defaults of this map; any key written here (or set with --set) overrides the file's value. Without `file`, defaults are the Shinkansen-class reference car of docs/vehicle_model.md (= data/vehicles/shinkansen_reference.yaml).", vehicle_fields};
+  vehicle_case.fields.insert(vehicle_case.fields.begin(),
+      string("file").doc("vehicle parameter file (e.g. data/vehicles/shinkansen_reference.yaml), relative to the case file's folder; a vehicle file cannot name another"));
 
   // Track.
   track = {"track", "The track under one car: a left and a right rail piece (Free6) under each wheelset, fastened to the slab by linear spring-dampers at both edges of the rail foot; track slab, CA mortar, roadbed and bridge superstructure as one prescribed body carrying the slab-top surface. Lateral values for the left rail; the right rail is mirrored.", {
@@ -197,11 +220,12 @@ const RailwaySchemas& railway_schemas() {
 }
 
 const io::Schema& vehicle_schema() { return railway_schemas().vehicle; }
+const io::Schema& vehicle_case_schema() { return railway_schemas().vehicle_case; }
 const io::Schema& track_schema() { return railway_schemas().track; }
 const io::Schema& excitation_schema() { return railway_schemas().excitation; }
 
 std::string railway_reference_markdown(int heading_level) {
-  return io::schema_markdown(vehicle_schema(), heading_level) + "\n" +
+  return io::schema_markdown(vehicle_case_schema(), heading_level) + "\n" +
          io::schema_markdown(track_schema(), heading_level) + "\n" +
          io::schema_markdown(excitation_schema(), heading_level);
 }

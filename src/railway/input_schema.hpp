@@ -10,7 +10,7 @@ struct RailwaySchemas {
   RailwaySchemas();
   RailwaySchemas(const RailwaySchemas&) = delete;
   RailwaySchemas& operator=(const RailwaySchemas&) = delete;
-  io::Schema carbody, bogie, wheelset, primary, secondary, stoppers, geometry, vehicle;
+  io::Schema carbody, bogie, wheelset, primary, secondary, stoppers, geometry, vehicle, vehicle_case;
   io::Schema track;
   io::Schema sine, record, excitation;
 };

@@ -65,13 +65,13 @@ TEST(RailwayInput, OverridesChangeOnlyTheirValue) {
 secondary:
   anti_roll_Nm_per_rad: 0
 stoppers:
-  carbody_bogie_lateral_gap_m: 0.025
+  carbody_bogie_lateral_damping_Ns_per_m: 0
 )",
                               {"geometry.wheelbase_m=2.6"});
   railway::VehicleParameters expected;
   expected.carbody.mass_kg = 41750;
   expected.secondary.anti_roll_Nm_per_rad = 0;
-  expected.stoppers.carbody_bogie_lateral_gap_m = 0.025;
+  expected.stoppers.carbody_bogie_lateral.damping_Ns_per_m = 0;
   expected.geometry.wheelbase_m = 2.6;
   EXPECT_EQ(v, expected);
 

@@ -364,16 +364,29 @@ TEST(SingleCar, QuasiStaticOverturningAtBOverH) {
     csv << "time,acc (g)\n";
     for (int i = 0; i <= 500; ++i) csv << i * 0.01 << ',' << rate_g_per_s * i * 0.01 << '\n';
   }
-  // Suspension 1000x stiffer (springs, anti-roll bar, stoppers): the car is one rigid body.
+  // The default car with its suspension 1000x stiffer (springs, anti-roll bar, stopper forces):
+  // the car is one rigid body.
   {
+    const railway::VehicleParameters v;
+    const auto vec = [](const Vec3& k) {
+      return "[" + std::to_string(1e3 * k.x()) + ", " + std::to_string(1e3 * k.y()) + ", " + std::to_string(1e3 * k.z()) + "]";
+    };
+    const auto forces = [](const railway::StopperLaw& law) {
+      std::string s;
+      for (double f : law.force_N) s += (s.empty() ? "[" : ", ") + std::to_string(1e3 * f);
+      return s + "]";
+    };
     std::ofstream yaml(dir / "overturn.yaml");
     yaml << "case: {name: overturn_ramp}\n"
             "time: {end_s: " << t_end << ", output_dt_s: 0.01}\n"
             "solver: {scheme: imex, rtol: 1.0e-4, atol_position_m: 1.0e-6, atol_velocity_mps: 1.0e-4, atol_internal: 1.0e-7}\n"
             "vehicle:\n"
-            "  primary: {stiffness_N_per_m: [85e9, 15e9, 1.1e9]}\n"
-            "  secondary: {stiffness_N_per_m: [200e6, 200e6, 200e6], anti_roll_Nm_per_rad: 2e9}\n"
-            "  stoppers: {carbody_bogie_lateral_N_per_m: 5e9, axle_box_lateral_N_per_m: 10e9, secondary_vertical_N_per_m: 5e9}\n"
+            "  primary: {stiffness_N_per_m: " << vec(v.primary.stiffness_N_per_m) << "}\n"
+            "  secondary: {stiffness_N_per_m: " << vec(v.secondary.stiffness_N_per_m)
+         << ", anti_roll_Nm_per_rad: " << 1e3 * v.secondary.anti_roll_Nm_per_rad << "}\n"
+            "  stoppers: {carbody_bogie_lateral_force_N: " << forces(v.stoppers.carbody_bogie_lateral)
+         << ", axle_box_lateral_force_N: " << forces(v.stoppers.axle_box_lateral)
+         << ", secondary_vertical_force_N: " << forces(v.stoppers.secondary_vertical) << "}\n"
             "track: {}\n"
             "excitation:\n"
             "  records:\n"

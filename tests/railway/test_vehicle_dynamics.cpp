@@ -272,7 +272,9 @@ TEST(VehicleStoppers, LateralPushEngagesTheCarbodyBogieStoppers) {
   // 0.1 Hz sine, 300 mm): far below the sway modes, so the push is quasi-static.
   model::Motion push;
   push.sines.push_back({1, 0.3, 0.1, 0.5, 0.0, model::SineMotion::Start::AtRest});
+  // The spring law alone: stopper damping (tested with the model element) switched off.
   railway::VehicleParameters v;
+  v.stoppers.carbody_bogie_lateral.damping_Ns_per_m = 0;
   test::ParkedCar p;
   p.model.motions = {model::Motion{}, push};
   p.car = railway::add_car(p.model, v, {}, "car1.", 0.0, 0);
@@ -300,23 +302,38 @@ TEST(VehicleStoppers, LateralPushEngagesTheCarbodyBogieStoppers) {
   const auto res = solve::simulate(m, solve::SolverOptions{}, ro, equilibrium(m), &rec);
   ASSERT_TRUE(res.ok) << res.failure;
 
-  // Both lateral stoppers engage (an event each way: in when pushed, out on the way back).
-  const double gap = v.stoppers.carbody_bogie_lateral_gap_m, k = v.stoppers.carbody_bogie_lateral_N_per_m;
+  // Both lateral stoppers engage: an event at every breakpoint of the table passed, on the way
+  // in and on the way back. Oracle: the parameter table, interpolated here, mirrored, extended
+  // beyond its last point with the last slope.
+  const railway::StopperLaw& law = v.stoppers.carbody_bogie_lateral;
+  const auto law_force = [&law](double s) {
+    const double a = std::abs(s);
+    const auto& x = law.stroke_m;
+    const auto& f = law.force_N;
+    if (a <= x.front()) return 0.0;
+    size_t i = 1;
+    while (i + 1 < x.size() && a > x[i]) ++i;
+    return std::copysign(f[i - 1] + (f[i] - f[i - 1]) * (a - x[i - 1]) / (x[i] - x[i - 1]), s);
+  };
+  const double gap = law.stroke_m.front();
   for (const char* name : {"car1.carbody_bogie1.lateral_stopper", "car1.carbody_bogie2.lateral_stopper"}) {
     int events = 0;
     for (const auto& e : res.events) events += e.element == name;
-    EXPECT_EQ(events, 2) << name;
     const int i = test::multilinear_index(m, name);
     double stroke_max = 0, force_at_max = 0;
     for (const auto& s : rec.samples) {
       const double stroke = s.ml_stroke[i], f = s.ml_force[i];
-      // Zero force inside the gap, k (stroke - gap) beyond it.
-      EXPECT_NEAR(f, std::abs(stroke) > gap ? k * (stroke - std::copysign(gap, stroke)) : 0.0, 1e-3) << s.t;
+      // Zero force inside the gap, the table beyond it.
+      EXPECT_NEAR(f, law_force(stroke), 1e-3) << s.t;
       if (stroke > stroke_max) {
         stroke_max = stroke;
         force_at_max = f;
       }
     }
+    int passed = 0;  // breakpoints on the positive side below the largest stroke (the table's
+                     // last point is an end point of the law, not a breakpoint)
+    for (size_t j = 0; j + 1 < law.stroke_m.size(); ++j) passed += law.stroke_m[j] < stroke_max;
+    EXPECT_EQ(events, 2 * passed) << name;
     std::cout << "[ stopper ] " << name << ": largest stroke " << stroke_max * 1e3 << " mm, force "
               << force_at_max / 1e3 << " kN\n";
     EXPECT_GT(stroke_max, gap + 1e-3);

@@ -4,7 +4,8 @@
 // Every key is optional; the defaults are the parameter sets of parameters.hpp (the schema
 // defaults are generated from them, so the two cannot drift apart). Units are part of the key
 // names and SI, except the excitation amplitude in mm, converted once here. Keys by group:
-//   vehicle:    carbody, bogie, wheelset, primary, secondary, stoppers, geometry
+//   vehicle:    file (a vehicle file), carbody, bogie, wheelset, primary, secondary, stoppers,
+//               geometry
 //   track:      gauge, rail (geometry, mass, section), rail pieces, fasteners, slab
 //   excitation: sine (N-cycle displacement sine), records (ground-motion files)
 // docs/vehicle_model.md holds the generated key tables (railway_reference_markdown()).
@@ -18,9 +19,13 @@
 
 namespace quakerail::railway {
 
-/// Schema of the `vehicle` map (sub-maps carbody, bogie, wheelset, primary, secondary, stoppers,
-/// geometry). A constant table, built once.
+/// Schema of a vehicle file (cases/data/vehicles/*.yaml): the maps carbody, bogie, wheelset,
+/// primary, secondary, stoppers, geometry at its top level. A constant table, built once.
 const io::Schema& vehicle_schema();
+
+/// Schema of a case's `vehicle` map: the same keys plus `file`, the vehicle file whose values are
+/// the defaults of the map (merged by io::load_case_document). read_vehicle() reads either.
+const io::Schema& vehicle_case_schema();
 
 /// Schema of the `track` map.
 const io::Schema& track_schema();
@@ -30,7 +35,7 @@ const io::Schema& excitation_schema();
 
 /// Vehicle parameters from a validated `vehicle` view (absent keys keep the defaults). Throws
 /// InputError (file:line, key) for combinations the schema cannot check (e.g. the wheelbase not
-/// shorter than the bogie centre distance).
+/// shorter than the bogie centre distance, a stopper table that is not increasing).
 VehicleParameters read_vehicle(const io::View& vehicle);
 
 /// Track parameters from a validated `track` view. rail_origin_y_m defaults to

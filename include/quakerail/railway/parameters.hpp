@@ -12,6 +12,7 @@
 #pragma once
 
 #include <cmath>
+#include <vector>
 
 #include "quakerail/common/math.hpp"
 
@@ -24,78 +25,111 @@ struct RigidBodyParameters {
   bool operator==(const RigidBodyParameters&) const = default;
 };
 
+/// Force-stroke law of a stopper or bump stop for positive strokes, mirrored for negative ones:
+/// free up to the first point (the gap, force 0), then piecewise linear through the points and
+/// beyond the last one with the last segment's slope. A linear stopper is a two-point table
+/// {gap, gap + 1 m} -> {0, k x 1 m}. Damping acts while engaged (model::MultilinearSpring:
+/// ramping in over the first engaged segment).
+struct StopperLaw {
+  std::vector<double> stroke_m;     ///< strictly increasing, first = the free gap, > 0 [m]
+  std::vector<double> force_N;      ///< force_N[0] = 0, non-decreasing [N]
+  double damping_Ns_per_m = 0;      ///< damping while engaged [N s/m]
+  bool operator==(const StopperLaw&) const = default;
+};
+
 /// One vehicle: carbody, two bogie frames, four wheelsets and the suspension between them.
+/// Defaults: the Shinkansen-class reference car, from the CRH380A set of PARAMETERS.md ("a public
+/// CRH380A model-parameter file (2023)", the CRH2/CRH380A family built from the E2-1000
+/// Shinkansen; cited below as "CRH380A file"), mapped onto this model as docs/vehicle_model.md
+/// says. cases/data/vehicles/shinkansen_reference.yaml holds the same numbers (a test keeps them
+/// equal); crh6_type_vehicle() is the earlier default set.
 struct VehicleParameters {
   // Carbody.
   RigidBodyParameters carbody{
-      37.2e3,                                 // pub: CRH6 EMU (Adv. Civ. Eng. 2020, 4515319)
-      Vec3(107.6e3, 1426.8e3, 1402.7e3)};     // pub: CRH6 EMU, Ixx/Iyy/Izz
+      40840,                                  // pub: CRH380A file
+      Vec3(110.2e3, 1666e3, 1572.2e3)};       // pub: CRH380A file, Ixx/Iyy/Izz
   // Bogie frame (one of two).
   RigidBodyParameters bogie{
-      2.70e3,                                 // pub: CRH6 EMU
-      Vec3(2.19e3, 1.48e3, 2.70e3)};          // pub: CRH6 EMU, Ixx/Iyy/Izz
+      2280,                                   // pub: CRH380A file
+      Vec3(1847, 1249, 2280)};                // pub: CRH380A file, Ixx/Iyy/Izz
   // Wheelset (one of four); spin about the axle is locked (Wheelset5 body).
   RigidBodyParameters wheelset{
-      1.935e3,                                // pub: CRH6 EMU
-      Vec3(0.95e3,                            // pub: CRH6 EMU, Ixx
-           0.12e3,                            // assumed: spin inertia (not published); enters only
-                                              //   through sin^2(roll) in the locked-spin equations
-           0.95e3)};                          // pub: CRH6 EMU, Izz = Ixx
+      1901.8,                                 // pub: CRH380A file
+      Vec3(685, 76, 685)};                    // pub: CRH380A file, Ixx = Izz 685, Iyy (spin) 76
 
   /// Primary suspension, one spring-damper per axle box (8 per car), in bogie-frame axes.
   struct Primary {
-    Vec3 stiffness_N_per_m{85e6, 15e6, 1.1e6};  // pub: generic HSR set (Math. Probl. Eng. 2019,
-                                                //   7163732) kx, ky, kz per axle box [N/m]
-    Vec3 damping_Ns_per_m{0, 10e3, 20e3};       // pub: same set cy, cz; assumed cx = 0 (none given;
-                                                //   longitudinal motion is held by kx) [N s/m]
-    double half_span_m = 1.0;                   // pub: same set, axle-box lateral half-span [m]
+    Vec3 stiffness_N_per_m{14.70e6, 6.50e6, 1.176e6};  // derived: CRH380A file, coil springs
+                                                //   (kx = ky 0.98, kz 1.176 MN/m) in parallel with
+                                                //   the axle-box arm bushing (kx 13.72, ky 5.52
+                                                //   MN/m): 0.98 + 13.72, 0.98 + 5.52, 1.176 [N/m]
+    Vec3 damping_Ns_per_m{0, 10e3, 19.6e3};     // cz pub: CRH380A file, vertical damper low-speed
+                                                //   branch (19.6 kN s/m to 0.1 m/s), linear here;
+                                                //   cy assumed: 10 kN s/m (generic HSR set's value
+                                                //   kept; the file has no lateral primary damper);
+                                                //   cx assumed 0 (held by kx) [N s/m]
+    double half_span_m = 1.0;                   // pub: CRH380A file, axle-box lateral half-span [m]
     bool operator==(const Primary&) const = default;
   } primary;
 
   /// Secondary suspension: air springs (2 per bogie) and the dampers and links beside them.
   struct Secondary {
-    Vec3 stiffness_N_per_m{0.2e6, 0.2e6, 0.2e6};  // pub: generic HSR set, kx = ky = kz per air
+    Vec3 stiffness_N_per_m{168.9e3, 168.9e3, 260e3};  // pub: CRH380A file, kx = ky, kz per air
                                                   //   spring [N/m]
-    Vec3 damping_Ns_per_m{0, 0, 10e3};            // pub: same set cz per air spring; the set's cy
-                                                  //   is the lateral damper below [N s/m]
-    double half_span_m = 1.23;                    // pub: same set, air-spring lateral half-span [m]
-    double lateral_damper_Ns_per_m = 30e3;        // pub: same set cy = 30 kN s/m per air spring,
-                                                  //   as one lateral damper beside each [N s/m]
-    double yaw_damper_Ns_per_m = 300e3;           // pub: same set, low-speed branch (300 kN s/m up to
-                                                  //   0.01 m/s); linear here, see docs [N s/m]
-    double yaw_damper_half_span_m = 1.35;         // pub: same set [m]
-    double traction_rod_N_per_m = 10e6;           // assumed: longitudinal carbody-bogie link (centre
-                                                  //   pin / traction rod), typical 5-20 MN/m [N/m]
-    double anti_roll_Nm_per_rad = 2.0e6;          // assumed: anti-roll bar per bogie, carbody-bogie
-                                                  //   relative roll [N m/rad]; see docs
+    Vec3 damping_Ns_per_m{0, 0, 40e3};            // pub: CRH380A file cz per air spring; lateral
+                                                  //   damping is the lateral damper below [N s/m]
+    double half_span_m = 1.23;                    // pub: CRH380A file, air-spring half-span [m]
+    double lateral_damper_Ns_per_m = 58.8e3;      // pub: CRH380A file, low-speed branch (58.8 kN s/m
+                                                  //   to 0.1 m/s), linear here, per damper; assumed:
+                                                  //   one beside each air spring, 2 per bogie [N s/m]
+    double yaw_damper_Ns_per_m = 300e3;           // derived: CRH380A file's characteristic (2.4525
+                                                  //   MN s/m to the 9.81 kN blow-off at 0.004 m/s,
+                                                  //   then 49.95 kN s/m) as the equal-energy linear
+                                                  //   damper at an assumed 0.05 m/s velocity
+                                                  //   amplitude: 4 F_b/(pi V) + c2 = 250 + 50 kN s/m;
+                                                  //   series stiffness dropped; see docs [N s/m]
+    double yaw_damper_half_span_m = 1.35;         // pub: CRH380A file [m]
+    double traction_rod_N_per_m = 7.882e6;        // pub: CRH380A file, longitudinal carbody-bogie
+                                                  //   link per bogie [N/m]
+    double anti_roll_Nm_per_rad = 1.0e6;          // pub: CRH380A file, anti-roll bar per bogie,
+                                                  //   carbody-bogie relative roll [N m/rad]
     double anti_roll_half_span_m = 1.0;           // assumed: lateral half-span of the anti-roll
                                                   //   bar links [m] (geometry only)
     bool operator==(const Secondary&) const = default;
   } secondary;
 
-  /// Stoppers and bump stops: free gap +-gap, then linear hardening (multilinear springs).
+  /// Stoppers and bump stops (multilinear springs, mirrored laws; see StopperLaw).
   struct Stoppers {
-    double carbody_bogie_lateral_gap_m = 0.030;        // assumed (PARAMETERS.md) [m]
-    double carbody_bogie_lateral_N_per_m = 5e6;        // assumed (PARAMETERS.md) [N/m]
-    double axle_box_lateral_gap_m = 0.010;             // assumed (PARAMETERS.md), per axle box [m]
-    double axle_box_lateral_N_per_m = 10e6;            // assumed (PARAMETERS.md), per axle box [N/m]
-    double secondary_vertical_gap_m = 0.040;           // assumed (PARAMETERS.md), per air spring [m]
-    double secondary_vertical_N_per_m = 5e6;           // assumed (PARAMETERS.md), per air spring [N/m]
+    // pub: CRH380A file, carbody-bogie lateral stopper, one per bogie: free gap 20 mm, then
+    // 2 / 5 / 11 / 25.5 / 49 kN at 26 / 32 / 38 / 44 / 48 mm (progressive); damping assumed:
+    // ~10 % of critical for half the carbody on the end slope 5.875 MN/m (69 kN s/m).
+    StopperLaw carbody_bogie_lateral{{0.020, 0.026, 0.032, 0.038, 0.044, 0.048},
+                                     {0, 2e3, 5e3, 11e3, 25.5e3, 49e3}, 70e3};
+    // assumed (PARAMETERS.md), per axle box: free gap 10 mm, then 10 MN/m; damping assumed:
+    // ~10 % of critical for half a wheelset (951 kg) on 10 MN/m (19.5 kN s/m).
+    StopperLaw axle_box_lateral{{0.010, 1.010}, {0, 10e6}, 20e3};
+    // pub: CRH380A file (earlier version), secondary vertical bump stop per air spring: 0.7 kN
+    // at 25 mm, 30 kN at 45 mm; assumed: free up to 20 mm, acting both ways; damping assumed:
+    // ~10 % of critical for a quarter carbody on the end slope 1.465 MN/m (24 kN s/m).
+    StopperLaw secondary_vertical{{0.020, 0.025, 0.045}, {0, 0.7e3, 30e3}, 25e3};
     bool operator==(const Stoppers&) const = default;
   } stoppers;
 
   /// Geometry of the car in the track frame (heights above rail top).
   struct Geometry {
     double car_length_m = 25.0;              // pub: Shinkansen car length [m]
-    double bogie_centre_distance_m = 17.5;   // pub: Wu & Yang 2003; CRH6 table [m]
-    double wheelbase_m = 2.5;                // pub [m]
-    double wheel_radius_m = 0.43;            // pub: 860 mm wheel diameter (300 series on) [m]
-    double carbody_cg_height_m = 1.712;      // pub: CRH6 EMU, CG above rail [m]
-    double bogie_cg_height_m = 0.578;        // derived: wheel radius 0.43 + 0.148 (pub: generic
-                                             //   HSR set, bogie CG -> wheelset centre) [m]
-    double secondary_height_m = 0.740;       // derived: bogie CG + 0.162 (pub: generic HSR set,
-                                             //   bogie CG -> secondary) [m]; air springs, lateral
-                                             //   and yaw dampers, stoppers act at this level
+    double bogie_centre_distance_m = 17.5;   // pub: CRH380A file; Wu & Yang 2003 [m]
+    double wheelbase_m = 2.5;                // pub: CRH380A file [m]
+    double wheel_radius_m = 0.43;            // pub: CRH380A file; 860 mm wheels (300 series on) [m]
+    double carbody_cg_height_m = 1.52;       // pub: CRH380A file, CG above rail [m]
+    double bogie_cg_height_m = 0.51;         // pub: CRH380A file [m]
+    double secondary_height_m = 0.90;        // derived: CRH380A file, mid-plane of the air springs
+                                             //   (lower plane 0.80, upper 1.00 m) [m]; air springs,
+                                             //   bump stops, lateral and yaw dampers, anti-roll
+                                             //   links act at this level
+    double lateral_stopper_height_m = 0.68;  // pub: CRH380A file, carbody-bogie lateral stopper [m]
+    double traction_rod_height_m = 0.38875;  // derived: CRH380A file, mean of the rod ends 0.38
+                                             //   (bogie) and 0.3975 m (carbody) [m]
     bool operator==(const Geometry&) const = default;
   } geometry;
 
@@ -104,6 +138,43 @@ struct VehicleParameters {
 
   bool operator==(const VehicleParameters&) const = default;
 };
+
+/// The earlier default: CRH6 EMU masses on the generic HSR suspension set (PARAMETERS.md), as
+/// cases/data/vehicles/crh6_type.yaml holds it (a test keeps them equal).
+inline VehicleParameters crh6_type_vehicle() {
+  VehicleParameters v;
+  v.carbody = {37.2e3,                                   // pub: CRH6 EMU (Adv. Civ. Eng. 2020, 4515319)
+               Vec3(107.6e3, 1426.8e3, 1402.7e3)};       // pub: CRH6 EMU, Ixx/Iyy/Izz
+  v.bogie = {2.70e3, Vec3(2.19e3, 1.48e3, 2.70e3)};      // pub: CRH6 EMU
+  v.wheelset = {1.935e3,                                 // pub: CRH6 EMU
+                Vec3(0.95e3, 0.12e3, 0.95e3)};           // pub: CRH6 EMU Ixx = Izz; assumed Iyy (spin)
+  v.primary.stiffness_N_per_m = Vec3(85e6, 15e6, 1.1e6); // pub: generic HSR set (Math. Probl. Eng.
+                                                         //   2019, 7163732), per axle box
+  v.primary.damping_Ns_per_m = Vec3(0, 10e3, 20e3);      // pub: same set cy, cz; assumed cx = 0
+  v.primary.half_span_m = 1.0;                           // pub: same set
+  v.secondary.stiffness_N_per_m = Vec3(0.2e6, 0.2e6, 0.2e6);  // pub: same set, per air spring
+  v.secondary.damping_Ns_per_m = Vec3(0, 0, 10e3);       // pub: same set cz
+  v.secondary.half_span_m = 1.23;                        // pub: same set
+  v.secondary.lateral_damper_Ns_per_m = 30e3;            // pub: same set cy per air spring
+  v.secondary.yaw_damper_Ns_per_m = 300e3;               // pub: same set, low-speed branch, linear
+  v.secondary.yaw_damper_half_span_m = 1.35;             // pub: same set
+  v.secondary.traction_rod_N_per_m = 10e6;               // assumed: typical 5-20 MN/m
+  v.secondary.anti_roll_Nm_per_rad = 2.0e6;              // assumed: lower sway in the air-spring band
+  v.secondary.anti_roll_half_span_m = 1.0;               // assumed
+  v.stoppers.carbody_bogie_lateral = {{0.030, 1.030}, {0, 5e6}, 0};  // assumed: +-30 mm, 5 MN/m
+  v.stoppers.axle_box_lateral = {{0.010, 1.010}, {0, 10e6}, 0};      // assumed: +-10 mm, 10 MN/m
+  v.stoppers.secondary_vertical = {{0.040, 1.040}, {0, 5e6}, 0};     // assumed: +-40 mm, 5 MN/m
+  v.geometry.car_length_m = 25.0;                        // pub
+  v.geometry.bogie_centre_distance_m = 17.5;             // pub: Wu & Yang 2003; CRH6 table
+  v.geometry.wheelbase_m = 2.5;                          // pub
+  v.geometry.wheel_radius_m = 0.43;                      // pub: 860 mm wheels
+  v.geometry.carbody_cg_height_m = 1.712;                // pub: CRH6 EMU
+  v.geometry.bogie_cg_height_m = 0.578;                  // derived: 0.43 + 0.148 (generic HSR set)
+  v.geometry.secondary_height_m = 0.740;                 // derived: bogie CG + 0.162 (generic set)
+  v.geometry.lateral_stopper_height_m = 0.740;           // derived: the secondary level (as before)
+  v.geometry.traction_rod_height_m = 0.578;              // derived: bogie CG height (as before)
+  return v;
+}
 
 /// The track under one car: rail pieces under each wheelset fastened to the slab, and the slab /
 /// CA mortar / roadbed / bridge superstructure as one prescribed body moving by the section's
