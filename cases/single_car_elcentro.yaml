@@ -30,7 +30,7 @@ solver:
   atol_position_m: 1.0e-6
   atol_velocity_mps: 1.0e-4
   atol_internal: 1.0e-7
-vehicle: {}
+vehicle: {file: data/vehicles/shinkansen_reference.yaml}
 track: {}
 excitation:
   records:

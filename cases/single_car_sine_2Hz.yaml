@@ -25,7 +25,7 @@ solver:
   atol_position_m: 1.0e-6
   atol_velocity_mps: 1.0e-4
   atol_internal: 1.0e-7
-vehicle: {}
+vehicle: {file: data/vehicles/shinkansen_reference.yaml}
 track: {}
 excitation:
   sine: {axis: y, frequency_hz: 2.0, amplitude_mm: 60, cycles: 5, start_s: 0.0}

@@ -309,19 +309,63 @@ Case build_case(const Document& doc) {
   return c;
 }
 
+// The vehicle file named by `vehicle.file` (relative to the case file's folder), merged under
+// `vehicle` as defaults: keys of the case and of --set win. Its problems are reported at its own
+// file:line:column, followed by the case key that names it. A `file` that is not a string is
+// left to the schema validation.
+void include_vehicle_file(Document& doc) {
+  const YAML::Node& root = doc.root();
+  if (!root.IsMap()) return;
+  const YAML::Node vehicle = root["vehicle"];
+  if (!vehicle.IsDefined() || !vehicle.IsMap()) return;
+  const YAML::Node file = vehicle["file"];
+  if (!file.IsDefined() || !file.IsScalar()) return;
+  const std::string case_dir = std::filesystem::path(doc.file()).parent_path().string();
+  const std::string path = case_relative(case_dir, file.Scalar());
+  const InputIssue named_here{doc.location(file), "vehicle.file",
+                              "vehicle file '" + path + "' could not be used (see above)"};
+  std::vector<InputIssue> issues;
+  try {
+    Document vf = Document::load_file(path, "vehicle file");
+    if (vf.root().IsMap())
+      for (const auto& kv : vf.root())
+        if (kv.first.IsScalar() && kv.first.Scalar() == "file")
+          issues.push_back({vf.location(kv.first), "file",
+                            "a vehicle file cannot name another vehicle file: `file` is a key of the case's "
+                            "`vehicle` map only; write the values here, or name the other file in the case"});
+    if (issues.empty()) doc.merge_under("vehicle", std::move(vf));
+  } catch (const InputError& e) {
+    issues = e.issues();
+  }
+  if (issues.empty()) return;
+  issues.push_back(named_here);
+  throw InputError(std::move(issues));
+}
+
 }  // namespace
 
-Case load_case(const std::string& path, const std::vector<std::string>& overrides) {
+Document load_case_document(const std::string& path, const std::vector<std::string>& overrides) {
   Document doc = Document::load_file(path);
   doc.apply_overrides(overrides);
-  return build_case(doc);
+  include_vehicle_file(doc);
+  return doc;
+}
+
+Document load_case_document_text(const std::string& text, const std::string& name,
+                                 const std::vector<std::string>& overrides) {
+  Document doc = Document::load_string(text, name);
+  doc.apply_overrides(overrides);
+  include_vehicle_file(doc);
+  return doc;
+}
+
+Case load_case(const std::string& path, const std::vector<std::string>& overrides) {
+  return build_case(load_case_document(path, overrides));
 }
 
 Case load_case_text(const std::string& text, const std::string& name,
                     const std::vector<std::string>& overrides) {
-  Document doc = Document::load_string(text, name);
-  doc.apply_overrides(overrides);
-  return build_case(doc);
+  return build_case(load_case_document_text(text, name, overrides));
 }
 
 }  // namespace quakerail::io

@@ -217,7 +217,7 @@ const Schema kCaseSchema{
         enumeration("initial_state", {"equilibrium", "reference"}).def("equilibrium").doc("settle under gravity first, or start at the reference pose with the given velocities"),
         vec3("gravity_mps2", "m/s^2").def("[0, 0, -9.80665]").doc("gravitational acceleration in world axes"),
         map_list("motions", &kMotionSchema).doc("prescribed motions"),
-        map("vehicle", &railway::vehicle_schema()).doc("railway level: the car (docs/vehicle_model.md)"),
+        map("vehicle", &railway::vehicle_case_schema()).doc("railway level: the car, from a vehicle file and/or keys (docs/vehicle_model.md)"),
         map("track", &railway::track_schema()).doc("railway level: rails, fasteners, slab"),
         map("excitation", &railway::excitation_schema()).doc("railway level: motion of the excited track sections"),
         map("contact", &kContactSchema).doc("railway level: wheel/rail and wheel/slab contact"),

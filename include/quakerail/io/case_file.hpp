@@ -31,7 +31,19 @@ const Schema& case_schema();
 /// The case-file reference (docs/case_file.md), generated from the schema.
 std::string case_reference_markdown();
 
-/// Loads, applies `--set KEY=VALUE` overrides, validates and compiles a case file. Throws
+/// The case file as a Document, before validation: parsed, `--set KEY=VALUE` overrides applied,
+/// then the vehicle file named by `vehicle.file` (relative to the case file's folder) merged
+/// under `vehicle` as defaults, so that a key in the case's `vehicle` map overrides the file and
+/// `--set` overrides both. Nodes from the vehicle file keep its file:line:column. Throws
+/// InputError for an unreadable vehicle file or one that names another (`file` inside the file),
+/// naming the vehicle file and then the case key.
+Document load_case_document(const std::string& path, const std::vector<std::string>& overrides = {});
+
+/// Same, from text; `name` stands for the file in messages (and its folder for relative files).
+Document load_case_document_text(const std::string& text, const std::string& name,
+                                 const std::vector<std::string>& overrides = {});
+
+/// load_case_document(), then validates and compiles the case. Throws
 /// InputError with every problem found (file:line:column, key, expected range and unit).
 Case load_case(const std::string& path, const std::vector<std::string>& overrides = {});
 
