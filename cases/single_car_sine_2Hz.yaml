@@ -28,6 +28,6 @@ solver:
 vehicle: {file: data/vehicles/shinkansen_reference.yaml}
 track: {}
 excitation:
-  sine: {axis: y, frequency_hz: 2.0, amplitude_mm: 60, cycles: 5, start_s: 0.0}
+  sine: {axis: y, frequency_hz: 2.0, amplitude_mm: 80, cycles: 5, start_s: 0.0}
 contact: {}
 derailment: {lateral_limit_mm: 70, drop_limit_mm: 50}

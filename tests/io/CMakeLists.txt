@@ -5,3 +5,6 @@ quakerail_add_test(test_case_file
   LIBS quakerail_io)
 
 quakerail_add_test(test_bad_input SOURCES test_bad_input.cpp LIBS quakerail_io)
+
+# Vehicle files: bundled files == parameter sets, precedence file < case < --set, bad files.
+quakerail_add_test(test_vehicle_files SOURCES test_vehicle_files.cpp LIBS quakerail_io)

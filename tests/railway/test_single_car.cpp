@@ -261,8 +261,11 @@ TEST(SingleCar, StaticEquilibriumWheelLoadsSumToWeightAndNothingDrifts) {
 
 // 2. Vertical shaking of a mirror-symmetric car cannot produce lateral motion, roll or yaw.
 TEST(SingleCar, VerticalExcitationGivesNoRollNoLateralMotion) {
+  // rtol 1e-6 (the case has 1e-4): the implicit solves' residuals are a source of round-off
+  // asymmetry; at 1e-4 the Shinkansen-class car showed 2.0e-11 rad of wheelset roll (1.3e-9 of
+  // the 15 mm response), just above the bound below.
   const CarRun v = run_car(base_case(), {"excitation.sine.axis=z", "excitation.sine.frequency_hz=2", "excitation.sine.amplitude_mm=5",
-                                  "excitation.sine.cycles=3", "time.end_s=1.5", "time.output_dt_s=0.01"},
+                                  "excitation.sine.cycles=3", "time.end_s=1.5", "time.output_dt_s=0.01", "solver.rtol=1e-6"},
                     &default_settled_state());
   ASSERT_FALSE(v.s.empty());
   const model::Model& m = v.c.model;
@@ -309,9 +312,12 @@ TEST(SingleCar, VerticalExcitationGivesNoRollNoLateralMotion) {
 // 3. Sway modes from a free decay with the real contact against the linearisation.
 TEST(SingleCar, CarbodySwayFrequenciesFromFreeDecay) {
   // One period of a 1 Hz, 10 mm lateral sine (0.04 g: the wheels stick), then 6 s of free decay.
-  const CarRun d = run_car(base_case(), {"excitation.sine.frequency_hz=1", "excitation.sine.amplitude_mm=10", "excitation.sine.cycles=1",
-                                  "time.end_s=7", "time.output_dt_s=0.01"},
-                    &default_settled_state());
+  // Pinned to the CRH6-type car (cases/data/vehicles/crh6_type.yaml), whose linearisation is
+  // the one documented with these numbers (docs/vehicle_model.md); the default car's sway modes
+  // are checked against its own linearisation in test_vehicle_dynamics.cpp (VehicleModes).
+  const CarRun d = run_car(base_case(), {"vehicle.file=data/vehicles/crh6_type.yaml", "excitation.sine.frequency_hz=1",
+                                         "excitation.sine.amplitude_mm=10", "excitation.sine.cycles=1", "time.end_s=7",
+                                         "time.output_dt_s=0.01"});
   ASSERT_FALSE(d.s.empty());
   const model::Model& m = d.c.model;
   const int iy = q_of(m, "car1.carbody", 1), iroll = q_of(m, "car1.carbody", 3);
@@ -334,8 +340,8 @@ TEST(SingleCar, CarbodySwayFrequenciesFromFreeDecay) {
   for (const Mode& md : all) if (md.f_hz > 0.2 && md.f_hz < 3) modes.push_back(md);
   ASSERT_EQ(modes.size(), 2u);
   std::printf("  free decay (Prony, carbody lateral + roll): lower sway %.3f Hz damped, %.3f Hz undamped (zeta %.3f); "
-              "upper sway %.3f Hz damped, %.3f Hz undamped (zeta %.3f); linearisation (docs/vehicle_model.md): "
-              "0.558 Hz (0.13), 1.069 Hz (0.30)\n",
+              "upper sway %.3f Hz damped, %.3f Hz undamped (zeta %.3f); linearisation of the CRH6-type car "
+              "(docs/vehicle_model.md): 0.558 Hz (0.13), 1.069 Hz (0.30)\n",
               modes[0].f_hz, modes[0].f_n_hz, modes[0].zeta, modes[1].f_hz, modes[1].f_n_hz, modes[1].zeta);
   for (const Mode& md : modes) {
     EXPECT_GT(md.f_hz, 0.5);
@@ -448,17 +454,16 @@ TEST(SingleCar, TinyAmplitudeDoesNotDerail) {
 }
 
 TEST(SingleCar, LargeAmplitudeDerailsWithCriterionAndWheel) {
-  // 600 mm at 0.5 Hz peaks at 0.60 g, above the overturning limit of the default car (a/g = 0.485
-  // measured with its real suspension on a 0.05 g/s ramp, 0.52 with the stiff one below): the
-  // car rocks onto its left wheels, the right wheels reach the 70 mm criterion lifted (0.87 s),
-  // and, run on, the car overturns and falls beyond the 1.5 m slab edge (no wheel ends on the
-  // slab; measured with the CLI: dz_rel -211 m at 10 s). Landing on the slab is checked with
-  // the 2 Hz case below.
-  const CarRun l = run_car(base_case(), {"excitation.sine.amplitude_mm=600", "time.end_s=1.2", "derailment.stop_at_first=true"},
+  // 700 mm at 0.5 Hz peaks at 0.70 g, above the overturning limit of the default car: the car
+  // rocks onto its left wheels and the right wheels reach the 70 mm criterion lifted (0.778 s).
+  // (The CRH6-type car derailed with 600 mm, 0.60 g, at 0.87 s; the Shinkansen-class car does
+  // not derail with 600 mm within 1.5 s.) Landing on the slab is checked with the 2 Hz case
+  // below.
+  const CarRun l = run_car(base_case(), {"excitation.sine.amplitude_mm=700", "time.end_s=1.2", "derailment.stop_at_first=true"},
                     &default_settled_state());
   ASSERT_TRUE(l.r.derailed());
   const auto& d = l.r.derailments.front();
-  std::printf("  600 mm at 0.5 Hz: derailed at %.4f s, wheel %s, criterion %s\n", d.t_s, d.wheel.c_str(), d.criterion.c_str());
+  std::printf("  700 mm at 0.5 Hz: derailed at %.4f s, wheel %s, criterion %s\n", d.t_s, d.wheel.c_str(), d.criterion.c_str());
   EXPECT_FALSE(d.wheel.empty());
   EXPECT_TRUE(d.criterion == "lateral_70mm" || d.criterion == "wheel_drop_50mm") << d.criterion;
   EXPECT_LT(d.t_s, 1.2);
@@ -484,9 +489,9 @@ TEST(SingleCar, DerailedWheelEndsOnTheSlab) {
 
 // 6. The derailment is a property of the model, not of the tolerances.
 TEST(SingleCar, DerailmentConvergesWithTolerance) {
-  // 600 mm at 0.5 Hz: the four right wheels reach the 70 mm criterion at 0.866 s (the car rocks
-  // onto its left wheels); run until 0.9 s so that all four are recorded.
-  const std::vector<std::string> base = {"excitation.sine.amplitude_mm=600", "time.end_s=0.9"};
+  // 700 mm at 0.5 Hz: the right wheels reach the 70 mm criterion from 0.778 s on (the car rocks
+  // onto its left wheels); run until 0.9 s so that all of them are recorded.
+  const std::vector<std::string> base = {"excitation.sine.amplitude_mm=700", "time.end_s=0.9"};
   const CarRun a = run_car(base_case(), base, &default_settled_state());
   const CarRun b = run_car(base_case(), base + std::vector<std::string>{"solver.rtol=1e-5", "solver.atol_position_m=1e-7",
                                                                   "solver.atol_velocity_mps=1e-5", "solver.atol_internal=1e-8"},
@@ -525,7 +530,7 @@ TEST(SingleCar, DerailmentConvergesWithTolerance) {
 // 7. Re-using the Jacobian of a failed attempt when ARKODE retries the step (docs/solvers.md)
 // saves Jacobians without moving the derailment: oracle, the same run at tight tolerances.
 TEST(SingleCar, JacobianReuseOnRetrySavesJacobiansAndKeepsTheDerailment) {
-  const std::vector<std::string> base = {"excitation.sine.amplitude_mm=600", "time.end_s=0.9",
+  const std::vector<std::string> base = {"excitation.sine.amplitude_mm=700", "time.end_s=0.9",
                                          "derailment.stop_at_first=true"};
   const CarRun fresh = run_car(base_case(), base + std::vector<std::string>{"solver.jacobian_reuse_on_retry=false"},
                                &default_settled_state());

@@ -99,7 +99,7 @@ TEST(Train, SmallPartialExcitationWithCouplersAtTheirKinkRunsToTheEnd) {
 // difference.
 TEST(Train, CouplerBufferSegmentsStayConsistentWithTheirStrokes) {
   const io::Case c = io::load_case(std::string(QUAKERAIL_SOURCE_DIR) + "/cases/three_car_car1_only_0p5Hz_520mm.yaml",
-                                   {"time.end_s=1.2", "time.output_dt_s=0.005"});
+                                   {"time.end_s=2.3", "time.output_dt_s=0.005"});
   struct Checker : solve::Observer {
     const model::Model* m = nullptr;
     model::Workspace* ws = nullptr;
@@ -127,7 +127,9 @@ TEST(Train, CouplerBufferSegmentsStayConsistentWithTheirStrokes) {
   ASSERT_TRUE(res.ok) << res.failure;
   int buffer_events = 0;
   for (const auto& ev : res.events) buffer_events += ev.element.find(".buffer_") != std::string::npos;
-  EXPECT_GE(buffer_events, 8);  // both joints' buffers leave and re-enter extension
+  // Both joints' buffers leave and re-enter extension (Shinkansen-class car: joint2 at 1.07 and
+  // 2.11 s, joint1 at 2.01 s, back at 2.16 / 2.19 s; the CRH6-type car did so within 1.2 s).
+  EXPECT_GE(buffer_events, 8);
   EXPECT_GT(check.samples, 200);
   EXPECT_EQ(check.inconsistent, 0);
 }
