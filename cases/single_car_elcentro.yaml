@@ -1,7 +1,7 @@
 # Single car on the elevated slab track under the El Centro 1940 record, scaled 3x: heavy rocking
 # with wheel lift, no derailment.
 #
-# One Shinkansen-class car (default parameter set, docs/vehicle_model.md) on its rails; the bridge
+# One Shinkansen-class car (cases/data/vehicles/shinkansen_reference.yaml) on its rails; the bridge
 # superstructure moves with the El Centro 1940 (Imperial Valley) ground motion, integrated to
 # displacement with quadratic baseline correction (docs/ground_motions.md), first 15 s (the strong
 # phase; the record runs to 53.7 s):
@@ -12,7 +12,8 @@
 #     lateral scale (the customary V/H ratio): scale 2.0 (PGA 0.319 g -> 0.64 g). It is therefore
 #     fully correlated with the lateral input; replace it with the real UP component when one is
 #     added to the data folder.
-# Expect (measured with quakerail, rtol 1e-4): no derailment in 15 s. The car rocks hard: the
+# Expect (measured with quakerail, rtol 1e-4): no derailment in 15 s (also with the Shinkansen-class
+# reference car; the wheel-lift numbers below were measured with the earlier CRH6-type car). The car rocks hard: the
 # wheels unload completely at times (rail normal force 0 for 0.69 s in all on the left wheels,
 # 0.40 s on the right ones), the left wheels lift by up to 48 mm and the right ones by 17 mm,
 # |dy_rel| stays below 15 mm, carbody roll reaches 0.10 rad; no wheel touches the slab. At scale 1 (PGA 0.28 g)

@@ -9,7 +9,8 @@
 # The seed paper (Goto et al. 2025, Fig. 10) finds that the single car derails near 12 s under this
 # input while the lead car of the three-car train does not; Figs. 11-12 show the buffer forces
 # (larger in extension) and the yaw-damper stroke crossing +-40 mm. What our default parameters
-# give is reported in docs/results.md.
+# give is reported in docs/results.md (earlier CRH6-type car). Measured with the Shinkansen-class
+# reference car (rtol 1e-4): car 1's left wheels reach the 70 mm criterion at 2.03 s.
 case:
   name: three_car_car1_only_0p5Hz_520mm
   description: three cars, car 1 only excited, 5 periods of 0.5 Hz / 520 mm lateral sine, 15 s
