@@ -458,18 +458,18 @@ TEST(SingleCar, TinyAmplitudeDoesNotDerail) {
 
 TEST(SingleCar, LargeAmplitudeDerailsWithCriterionAndWheel) {
   // 700 mm at 0.5 Hz peaks at 0.70 g, above the overturning limit of the default car: the car
-  // rocks onto its left wheels and the right wheels reach the 70 mm criterion lifted (0.778 s).
-  // (The CRH6-type car derailed with 600 mm, 0.60 g, at 0.87 s; the Shinkansen-class car does
-  // not derail with 600 mm within 1.5 s.) Landing on the slab is checked with the 2 Hz case
-  // below.
-  const CarRun l = run_car(base_case(), {"excitation.sine.amplitude_mm=700", "time.end_s=1.2", "derailment.stop_at_first=true"},
+  // rocks onto its left wheels (right wheels lifted, 0.8 s), lands and rocks onto its right
+  // wheels, and the lifted left wheels reach the 70 mm criterion at rail level (2.06 s). With the
+  // criterion on the axle line the first rock alone read as 70 mm (0.78 s). Landing on the slab
+  // is checked with the 2 Hz case below.
+  const CarRun l = run_car(base_case(), {"excitation.sine.amplitude_mm=700", "time.end_s=2.3", "derailment.stop_at_first=true"},
                     &default_settled_state());
   ASSERT_TRUE(l.r.derailed());
   const auto& d = l.r.derailments.front();
   std::printf("  700 mm at 0.5 Hz: derailed at %.4f s, wheel %s, criterion %s\n", d.t_s, d.wheel.c_str(), d.criterion.c_str());
   EXPECT_FALSE(d.wheel.empty());
   EXPECT_TRUE(d.criterion == "lateral_70mm" || d.criterion == "wheel_drop_50mm") << d.criterion;
-  EXPECT_LT(d.t_s, 1.2);
+  EXPECT_LT(d.t_s, 2.3);
 }
 
 TEST(SingleCar, DerailedWheelEndsOnTheSlab) {
@@ -492,9 +492,9 @@ TEST(SingleCar, DerailedWheelEndsOnTheSlab) {
 
 // 6. The derailment is a property of the model, not of the tolerances.
 TEST(SingleCar, DerailmentConvergesWithTolerance) {
-  // 700 mm at 0.5 Hz: the right wheels reach the 70 mm criterion from 0.778 s on (the car rocks
-  // onto its left wheels); run until 0.9 s so that all of them are recorded.
-  const std::vector<std::string> base = {"excitation.sine.amplitude_mm=700", "time.end_s=0.9"};
+  // 700 mm at 0.5 Hz: the lifted left wheels reach the 70 mm criterion at 2.06 s (the car rocks
+  // onto its right wheels); run until 2.2 s so that all of them are recorded.
+  const std::vector<std::string> base = {"excitation.sine.amplitude_mm=700", "time.end_s=2.2"};
   const CarRun a = run_car(base_case(), base, &default_settled_state());
   const CarRun b = run_car(base_case(), base + std::vector<std::string>{"solver.rtol=1e-5", "solver.atol_position_m=1e-7",
                                                                   "solver.atol_velocity_mps=1e-5", "solver.atol_internal=1e-8"},
@@ -533,7 +533,7 @@ TEST(SingleCar, DerailmentConvergesWithTolerance) {
 // 7. Re-using the Jacobian of a failed attempt when ARKODE retries the step (docs/solvers.md)
 // saves Jacobians without moving the derailment: oracle, the same run at tight tolerances.
 TEST(SingleCar, JacobianReuseOnRetrySavesJacobiansAndKeepsTheDerailment) {
-  const std::vector<std::string> base = {"excitation.sine.amplitude_mm=700", "time.end_s=0.9",
+  const std::vector<std::string> base = {"excitation.sine.amplitude_mm=700", "time.end_s=2.2",
                                          "derailment.stop_at_first=true"};
   const CarRun fresh = run_car(base_case(), base + std::vector<std::string>{"solver.jacobian_reuse_on_retry=false"},
                                &default_settled_state());

@@ -80,8 +80,8 @@ stoppers:
   carbody_bogie_lateral_stroke_m: [0.020, 0.026, 0.032, 0.038, 0.044, 0.048]
   carbody_bogie_lateral_force_N: [0, 2.0e3, 5.0e3, 11.0e3, 25.5e3, 49.0e3]
   carbody_bogie_lateral_damping_Ns_per_m: 70e3
-  axle_box_lateral_stroke_m: [0.010, 1.010]
-  axle_box_lateral_force_N: [0, 10e6]
+  axle_box_lateral_stroke_m: [0.010, 0.015, 1.010]   # 15 mm: on the line; damping ramps in over 10-15 mm
+  axle_box_lateral_force_N: [0, 50e3, 10e6]
   axle_box_lateral_damping_Ns_per_m: 20e3
   secondary_vertical_stroke_m: [0.020, 0.025, 0.045]
   secondary_vertical_force_N: [0, 0.7e3, 30e3]

@@ -106,8 +106,10 @@ struct VehicleParameters {
     StopperLaw carbody_bogie_lateral{{0.020, 0.026, 0.032, 0.038, 0.044, 0.048},
                                      {0, 2e3, 5e3, 11e3, 25.5e3, 49e3}, 70e3};
     // assumed (PARAMETERS.md), per axle box: free gap 10 mm, then 10 MN/m; damping assumed:
-    // ~10 % of critical for half a wheelset (951 kg) on 10 MN/m (19.5 kN s/m).
-    StopperLaw axle_box_lateral{{0.010, 1.010}, {0, 10e6}, 20e3};
+    // ~10 % of critical for half a wheelset (951 kg) on 10 MN/m (19.5 kN s/m). The point at
+    // 15 mm lies on the line; it makes the first engaged segment, over which the damping ramps
+    // in (model.hpp, MultilinearSpring), 5 mm long.
+    StopperLaw axle_box_lateral{{0.010, 0.015, 1.010}, {0, 50e3, 10e6}, 20e3};
     // pub: CRH380A file (earlier version), secondary vertical bump stop per air spring: 0.7 kN
     // at 25 mm, 30 kN at 45 mm; assumed: free up to 20 mm, acting both ways; damping assumed:
     // ~10 % of critical for a quarter carbody on the end slope 1.465 MN/m (24 kN s/m).
