@@ -12,7 +12,9 @@ The derailment time from RUNDIR/summary.json, if any, is marked on every panel.
 
 Usage: time_histories.py RUNDIR [--out DIR] [--groups wheel_rail carbody coupler yaw_damper]
                          [--carbody PATTERN] [--relief-mm 40] [--criterion-mm 70]
-                         [--formats png,svg]
+                         [--formats png,svg] [--t-end S]
+--t-end draws the time axis only up to S seconds (e.g. before a derailed car leaves the modelled
+structure), so that the axes' ranges follow the part of the run that is shown.
 """
 import argparse
 import fnmatch
@@ -69,12 +71,16 @@ def main():
     p.add_argument("--relief-mm", type=float, default=40.0, help="yaw damper relief stroke [mm]")
     p.add_argument("--criterion-mm", type=float, default=70.0, help="lateral derailment criterion [mm]")
     p.add_argument("--formats", default="png,svg")
+    p.add_argument("--t-end", type=float, default=None, help="last time drawn [s] (default: the whole run)")
     a = p.parse_args()
 
     csv_path = os.path.join(a.run_dir, "timeseries.csv")
     if not os.path.exists(csv_path):
         sys.exit(f"{csv_path}: not found")
     names, col = load(csv_path)
+    if a.t_end is not None:
+        keep = col["t_s"] <= a.t_end
+        col = {n: v[keep] for n, v in col.items()}
     t = col["t_s"]
     t_derail = None
     summary = os.path.join(a.run_dir, "summary.json")
