@@ -12,13 +12,10 @@
 #     lateral scale (the customary V/H ratio): scale 2.0 (PGA 0.319 g -> 0.64 g). It is therefore
 #     fully correlated with the lateral input; replace it with the real UP component when one is
 #     added to the data folder.
-# Expect (measured with quakerail, rtol 1e-4): no derailment in 15 s (also with the Shinkansen-class
-# reference car; the wheel-lift numbers below were measured with the earlier CRH6-type car). The car rocks hard: the
-# wheels unload completely at times (rail normal force 0 for 0.69 s in all on the left wheels,
-# 0.40 s on the right ones), the left wheels lift by up to 48 mm and the right ones by 17 mm,
-# |dy_rel| stays below 15 mm, carbody roll reaches 0.10 rad; no wheel touches the slab. At scale 1 (PGA 0.28 g)
-# the smallest wheel load is 27 kN (static 61.7 kN) and no wheel lifts; at scale 2 the wheels lift
-# by up to 10 mm; neither derails.
+# Expect (measured with quakerail, rtol 1e-4, reference car, 2026-12-18): no derailment in 15 s.
+# The car rocks: the left wheels lift by up to 10.6 mm and the right ones by 7.2 mm, |dy_rel|
+# stays below 11 mm, carbody roll reaches 0.072 rad; no wheel touches the slab. (The earlier
+# CRH6-type car lifted its wheels by up to 48 mm under the same input.)
 case:
   name: single_car_elcentro
   description: single car, El Centro 1940 N-S x3 laterally (0.84 g) + the same record x2 as a stand-in vertical, 15 s; rocks with wheel lift, no derailment

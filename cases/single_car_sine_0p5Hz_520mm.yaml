@@ -7,9 +7,13 @@
 # Expect (seed paper, Goto et al. 2025, Fig. 10): the car rocks with growing amplitude and derails
 # near 12 s; the wheel/rail relative vertical displacement then reaches about -180 mm (the wheel
 # on the slab). summary.json records which wheel reached the +-70 mm lateral criterion first and
-# when; the run continues after derailment. Measured (rtol 1e-4, Shinkansen-class reference car):
-# the left wheels reach the 70 mm criterion already at 1.667 s, wheel_drop_50mm at 10.5 s; the
-# paper's late derailment is not reproduced by this car (docs/results.md has the earlier car).
+# when; the run continues after derailment. quakerail gives (rtol 1e-4, reference car,
+# 2026-12-18): the input's 0.52 g peak is just above the car's quasi-static overturning threshold
+# (0.50 g), so the car rocks onto its right wheels in the first period and the lifted left wheels
+# pass the 70 mm criterion in the air at 1.899 s (0.39 m up); it rocks to and fro with wheel
+# lifts up to 0.69 m, landing on the rails each time, until a last rock after the shaking tips
+# it over the right rail: wheel_drop_50mm at 12.46 s. It then leaves the modelled structure
+# (no parapet or deck edge yet) and falls. docs/results.md has the figures and why.
 case:
   name: single_car_sine_0p5Hz_520mm
   description: single car, 5 periods of 0.5 Hz / 520 mm lateral sine, 15 s (seed paper Fig. 10)

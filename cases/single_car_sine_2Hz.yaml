@@ -6,10 +6,10 @@
 # start, then stands still until 5 s. Wheels: S1002, rails: UIC60 inclined 1:40, mu = 0.3.
 # Expect (measured with quakerail, rtol 1e-4, Shinkansen-class reference car; tests/railway/
 # test_single_car.cpp runs the first 2.5 s):
-#   - it derails: the right wheels reach the 70 mm lateral criterion at 0.483 s (within
-#     microseconds of each other, so which one summary.json names first is round-off);
-#     wheel_drop_50mm follows from 0.51 s;
-#   - the wheels then land on the slab top (slab normal force > 0, dz_rel about -0.18 m; slab
+#   - it derails: the right wheels reach the 70 mm lateral criterion at 0.446 s with about 53 mm
+#     of lift (within microseconds of each other, so which one summary.json names first is
+#     round-off);
+#   - the wheels then land on the slab top (at 2.5 s all eight, 532 kN, dz_rel -0.177 m; slab
 #     depth 0.176 m).
 # The amplitude was 60 mm (0.97 g) with the earlier CRH6-type default car, which derailed at
 # 1.169 s; the reference car does not derail with 60 mm within 3 s.

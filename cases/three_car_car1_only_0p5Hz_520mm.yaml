@@ -8,9 +8,12 @@
 # section away from the others; a literal one would jerk it to 1.6 m/s at t = 0).
 # The seed paper (Goto et al. 2025, Fig. 10) finds that the single car derails near 12 s under this
 # input while the lead car of the three-car train does not; Figs. 11-12 show the buffer forces
-# (larger in extension) and the yaw-damper stroke crossing +-40 mm. What our default parameters
-# give is reported in docs/results.md (earlier CRH6-type car). Measured with the Shinkansen-class
-# reference car (rtol 1e-4): car 1's left wheels reach the 70 mm criterion at 2.03 s.
+# (larger in extension) and the yaw-damper stroke crossing +-40 mm. quakerail gives (rtol 1e-4,
+# reference car, 2026-12-18): car 1 rocks with wheel lifts up to 0.50 m and its lifted right
+# wheels pass the 70 mm criterion in the air at 3.06 s (the single car with the same tapered
+# input: 3.10 s); it ends back on the rails, as do cars 2 and 3 (largest roll 0.021 and
+# 0.0005 rad); buffer force on car 1 -119 ... +22 kN axially, up to 50 kN laterally; yaw-damper
+# stroke up to 171 mm. docs/results.md.
 case:
   name: three_car_car1_only_0p5Hz_520mm
   description: three cars, car 1 only excited, 5 periods of 0.5 Hz / 520 mm lateral sine, 15 s
