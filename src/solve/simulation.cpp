@@ -87,6 +87,10 @@ RunResult simulate(const model::Model& model, const SolverOptions& solver, const
         arm_phase();
         integrator->restart(t, y.data());
       }
+      if (observer && observer->stop_requested()) {
+        res.interrupted = true;
+        break;
+      }
       if (integrator->stats().steps > solver.max_steps) {
         res.ok = false;
         res.failure = "too many steps (" + std::to_string(solver.max_steps) + ") at t = " + std::to_string(t) + " s";

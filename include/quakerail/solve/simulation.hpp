@@ -28,10 +28,13 @@ class Observer {
   virtual ~Observer() = default;
   virtual void sample(double t, const double* y, const model::Modes& modes) = 0;
   virtual void event(const model::EventRecord& ev) {}
+  /// Asked between steps: true ends the run there (RunResult::interrupted), e.g. on Ctrl-C.
+  virtual bool stop_requested() { return false; }
 };
 
 struct RunResult {
   bool ok = true;
+  bool interrupted = false;     // the observer asked to stop (ok stays true: outputs are valid)
   double t_reached_s = 0;
   std::string failure;          // cause, when !ok
   std::string failure_element;  // body or wheel contact most involved (empty if not known)
