@@ -37,6 +37,7 @@ find_package(CLI11 2.1 REQUIRED)
 find_package(fmt 9 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(OpenSSL 3 REQUIRED COMPONENTS Crypto)  # SHA-256 of the input files (provenance)
 
 # Compiler warnings for every project target.
 add_library(quakerail_warnings INTERFACE)

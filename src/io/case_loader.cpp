@@ -289,6 +289,10 @@ Case build_case(const Document& doc) {
   c.description = root.map("case").string("description");
   c.run.t_end_s = root.map("time").number("end_s");
   c.run.output_dt_s = root.map("time").number("output_dt_s");
+  if (c.run.output_dt_s > c.run.t_end_s - c.run.t_start_s)
+    chk.add(root.map("time").issue("output_dt_s", "the output interval (" + std::to_string(c.run.output_dt_s) +
+                                                      " s) exceeds the run (time.end_s = " +
+                                                      std::to_string(c.run.t_end_s) + " s); make it at most the run's length"));
   c.solver = read_solver(root.map("solver"));
   const View split = root.map("solver").map("split");
   c.model.split.kinematics_implicit = split.string("kinematics") == "implicit";

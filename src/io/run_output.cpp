@@ -148,7 +148,8 @@ nlohmann::json run_summary(const Case& c, const solve::RunResult& r, const std::
   nlohmann::json j;
   j["case"] = c.name;
   j["case_file"] = c.file;
-  j["status"] = r.ok ? "ok" : "failed";
+  j["status"] = !r.ok ? "failed" : r.interrupted ? "interrupted" : "ok";
+  j["t_reached_s"] = r.t_reached_s;
   j["simulated_time_s"] = r.stats.simulated_time_s;
   j["end_time_s"] = c.run.t_end_s;
   j["wall_time_s"] = r.stats.wall_time_s;
