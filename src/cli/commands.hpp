@@ -5,8 +5,9 @@
 
 namespace quakerail::cli {
 
-/// Exit codes (docs/cli.md): success, numerical failure of a run, bad input, internal error.
-enum ExitCode { kOk = 0, kRunFailed = 1, kBadInput = 2, kInternalError = 3 };
+/// Exit codes (docs/cli.md): success, numerical failure of a run, bad input, internal error, and
+/// a run stopped by SIGINT or SIGTERM (outputs kept, summary.json status "interrupted").
+enum ExitCode { kOk = 0, kRunFailed = 1, kBadInput = 2, kInternalError = 3, kInterrupted = 130 };
 
 void add_check_command(CLI::App& app);
 void add_run_command(CLI::App& app);

@@ -2,10 +2,12 @@
 #include <fmt/core.h>
 #include <fmt/format.h>
 
+#include <filesystem>
 #include <memory>
 #include <string>
 
 #include "commands.hpp"
+#include "quakerail/common/error.hpp"
 #include "quakerail/study/plots.hpp"
 
 namespace quakerail::cli {
@@ -22,6 +24,19 @@ void add_plot_command(CLI::App& app) {
   cmd->add_option("--scale", o->scale, "limit diagram axes")->check(CLI::IsMember({"loglog", "linear"}))->capture_default_str();
   cmd->add_option("--formats", o->formats, "comma-separated figure formats")->capture_default_str();
   cmd->callback([dir, o] {
+    namespace fs = std::filesystem;
+    const fs::path p(*dir);
+    const bool results = fs::is_regular_file(p / "limits.csv") || fs::is_regular_file(p / "timeseries.csv") ||
+                         fs::is_directory(p / "runs");
+    if (!fs::is_directory(p) || !results) {
+      InputIssue issue;
+      issue.where = {*dir, 0, 0};
+      issue.message = fs::is_directory(p) ? "no results here (limits.csv, timeseries.csv or runs/): give the output "
+                                             "folder of `quakerail run` or `quakerail sweep`"
+                      : fs::exists(p) ? "not a folder: give the output folder of `quakerail run` or `quakerail sweep`"
+                                      : "results folder not found";
+      throw InputError(std::move(issue));
+    }
     // Each script call; a failing one is reported and the others still run.
     int failed = 0;
     for (const auto& job : study::plot_jobs(*dir, *o)) {

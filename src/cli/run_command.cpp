@@ -4,15 +4,18 @@
 #include <unistd.h>
 
 #include <chrono>
-#include <filesystem>
+#include <cmath>
+#include <fstream>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "commands.hpp"
 #include "quakerail/io/case_file.hpp"
+#include "quakerail/io/provenance.hpp"
 #include "quakerail/io/run_output.hpp"
 #include "quakerail/io/vtk_writer.hpp"
+#include "run_support.hpp"
 
 namespace quakerail::cli {
 
@@ -24,11 +27,13 @@ struct RunArgs {
   std::string scheme;
   std::vector<std::string> sets;
   bool vtk = false;
+  bool force = false;
   double vtk_dt_s = 0.05;
 };
 
 // Forwards samples to the time-series writer and shows progress on a terminal (at most every
-// half second of wall time; silent when stderr is not a terminal).
+// half second of wall time, with the first derailment once there is one; silent when stderr is
+// not a terminal). Asks the run to stop after SIGINT / SIGTERM.
 class ProgressObserver : public solve::Observer {
  public:
   ProgressObserver(solve::Observer& inner, double t_end) : inner_(inner), t_end_(t_end), tty_(isatty(2) != 0) {}
@@ -39,17 +44,45 @@ class ProgressObserver : public solve::Observer {
     if (now - last_ < std::chrono::milliseconds(500) && t < t_end_) return;
     last_ = now;
     const double elapsed = std::chrono::duration<double>(now - start_).count();
-    fmt::print(stderr, "\r  t = {:7.3f} / {:.3f} s ({:3.0f} %), wall {:.1f} s   ", t, t_end_, 100 * t / t_end_, elapsed);
+    fmt::print(stderr, "\r  t = {:7.3f} / {:.3f} s ({:3.0f} %), wall {:.1f} s", t, t_end_, 100 * t / t_end_, elapsed);
+    if (derailed_at_ >= 0) fmt::print(stderr, ", derailed at {:.3f} s", derailed_at_);
+    fmt::print(stderr, "   ");
     if (t >= t_end_) fmt::print(stderr, "\n");
   }
-  void event(const model::EventRecord& ev) override { inner_.event(ev); }
+  void event(const model::EventRecord& ev) override {
+    inner_.event(ev);
+    if (!ev.criterion.empty() && derailed_at_ < 0) derailed_at_ = ev.t_s;
+  }
+  bool stop_requested() override {
+    if (!InterruptGuard::requested()) return false;
+    if (tty_) fmt::print(stderr, "\n");
+    return true;
+  }
 
  private:
   solve::Observer& inner_;
   double t_end_;
   bool tty_;
+  double derailed_at_ = -1;
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now(), last_ = start_;
 };
+
+// A number of seconds > 0 (CLI::PositiveNumber would print the range of double).
+CLI::Validator positive_seconds() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        double v = 0;
+        try {
+          size_t used = 0;
+          v = std::stod(text, &used);
+          if (used != text.size()) return "'" + text + "' is not a number of seconds";
+        } catch (const std::exception&) {
+          return "'" + text + "' is not a number of seconds";
+        }
+        return v > 0 && std::isfinite(v) ? std::string() : "must be > 0 s, got " + text;
+      },
+      "SECONDS > 0");
+}
 
 // Throws the CLI11 exit so main() returns the code after printing.
 [[noreturn]] void exit_with(int code) { throw CLI::RuntimeError(code); }
@@ -58,7 +91,15 @@ void run_case(const RunArgs& a) {
   std::vector<std::string> sets = a.sets;
   if (!a.scheme.empty()) sets.push_back("solver.scheme=" + a.scheme);
   io::Case c = io::load_case(a.case_file, sets);
-  std::filesystem::create_directories(a.out_dir);
+  const io::ResolvedCase resolved = io::resolve_case_document(io::load_case_document(a.case_file, sets));
+  prepare_output_dir(a.out_dir, a.force);
+  {
+    std::ofstream rc(a.out_dir + "/resolved_case.yaml");
+    rc << io::resolved_case_yaml(resolved);
+    if (!rc) throw std::runtime_error("cannot write " + a.out_dir + "/resolved_case.yaml");
+  }
+  const nlohmann::json provenance = io::provenance_json(build_info(), command_line(), sets, resolved.input_files);
+  const InterruptGuard interrupt_guard;
 
   // Initial state: settled under gravity, or the reference pose as written.
   std::vector<double> y0 = model::reference_state(c.model);
@@ -78,18 +119,19 @@ void run_case(const RunArgs& a) {
     r = solve::simulate(c.model, c.solver, c.run, y0, &progress);
   }
   writer.flush();
-  const auto summary = io::run_summary(c, r, solve::scheme_name(c.solver.scheme),
-                                       c.start_from_equilibrium ? &eq : nullptr);
+  auto summary = io::run_summary(c, r, solve::scheme_name(c.solver.scheme), c.start_from_equilibrium ? &eq : nullptr);
+  summary["provenance"] = provenance;
   io::write_json(a.out_dir + "/summary.json", summary);
 
-  const auto& s = r.stats;
-  fmt::print("{}: {} at t = {:.3f} s, wall {:.3f} s ({:.1f}x real time), {} steps ({} failed), "
-             "fe {} fi {} jac {} roots {}\n",
-             c.name, r.ok ? "ok" : "FAILED", r.t_reached_s, s.wall_time_s, s.real_time_factor(), s.steps,
-             s.failed_steps, s.rhs_explicit, s.rhs_implicit, s.jacobian_evals, s.roots);
+  fmt::print("{}", outcome_report(c, r));
   if (!r.ok) {
     fmt::print(stderr, "run failed: {}\noutputs so far are in {}\n", r.failure, a.out_dir);
     exit_with(kRunFailed);
+  }
+  if (r.interrupted) {
+    fmt::print(stderr, "interrupted at t = {:.3f} s; the outputs up to then are in {} (summary.json: status interrupted)\n",
+               r.t_reached_s, a.out_dir);
+    exit_with(kInterrupted);
   }
 }
 
@@ -109,7 +151,8 @@ void add_check_command(CLI::App& app) {
 }
 
 void add_run_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("run", "run a case; writes OUTDIR/summary.json and OUTDIR/timeseries.csv");
+  auto* cmd = app.add_subcommand(
+      "run", "run a case; writes OUTDIR/summary.json, OUTDIR/timeseries.csv and OUTDIR/resolved_case.yaml");
   auto a = std::make_shared<RunArgs>();
   cmd->add_option("case", a->case_file, "case file (YAML)")->required();
   cmd->add_option("-o,--out", a->out_dir, "output directory")->required();
@@ -117,7 +160,8 @@ void add_run_command(CLI::App& app) {
       ->check(CLI::IsMember({"imex", "erk", "cd", "dirk"}));
   cmd->add_option("--set", a->sets, "override a case key: KEY=VALUE (repeatable)");
   cmd->add_flag("--vtk", a->vtk, "write a ParaView animation to OUTDIR/vtk/animation.pvd");
-  cmd->add_option("--vtk-dt", a->vtk_dt_s, "animation frame interval [s]")->check(CLI::PositiveNumber);
+  cmd->add_flag("--force", a->force, "replace the outputs of a previous run in OUTDIR");
+  cmd->add_option("--vtk-dt", a->vtk_dt_s, "animation frame interval [s], > 0")->check(positive_seconds());
   cmd->callback([a] { run_case(*a); });
 }
 
