@@ -9,7 +9,7 @@ add_test(NAME cli.run_bad_set COMMAND quakerail run ${cases}/oscillator_base_exc
          -o ${CMAKE_CURRENT_BINARY_DIR}/bad_set --set solver.rtol=abc)
 set_tests_properties(cli.run_bad_set PROPERTIES PASS_REGULAR_EXPRESSION "--set solver.rtol=abc.*expected a number")
 add_test(NAME cli.run_two_body COMMAND quakerail run ${cases}/two_body_stopper_damper.yaml
-         -o ${CMAKE_CURRENT_BINARY_DIR}/two_body)
+         -o ${CMAKE_CURRENT_BINARY_DIR}/two_body --force)
 set_tests_properties(cli.run_two_body PROPERTIES PASS_REGULAR_EXPRESSION "two_body_stopper_damper: ok")
 add_test(NAME cli.deterministic COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:quakerail>
          -DCASE=${cases}/two_body_stopper_damper.yaml -DOUT=${CMAKE_CURRENT_BINARY_DIR}/determinism
@@ -27,7 +27,7 @@ add_test(NAME cli.failed_run_names_the_element COMMAND ${CMAKE_COMMAND} -DEXE=$<
          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_failure_element.cmake)
 # Animation output opened by VTK's own XML reader (python3-vtk9).
 add_test(NAME cli.vtk_animation_opens_in_vtk COMMAND ${CMAKE_COMMAND} -E env
-         sh -c "$<TARGET_FILE:quakerail> run ${cases}/two_body_stopper_damper.yaml -o ${CMAKE_CURRENT_BINARY_DIR}/vtk_run --vtk --vtk-dt 0.2 && /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/read_vtk.py ${CMAKE_CURRENT_BINARY_DIR}/vtk_run/vtk/animation.pvd 3")
+         sh -c "$<TARGET_FILE:quakerail> run ${cases}/two_body_stopper_damper.yaml -o ${CMAKE_CURRENT_BINARY_DIR}/vtk_run --force --vtk --vtk-dt 0.2 && /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/read_vtk.py ${CMAKE_CURRENT_BINARY_DIR}/vtk_run/vtk/animation.pvd 3")
 # The paper's studies are valid study files with the expected task counts (nothing is run).
 add_test(NAME cli.study_fig09_parses COMMAND quakerail sweep ${cases}/studies/fig09_single_car.yaml
          -o ${CMAKE_CURRENT_BINARY_DIR}/fig09 --limits-only -q)
@@ -36,7 +36,7 @@ add_test(NAME cli.study_fig13_parses COMMAND quakerail sweep ${cases}/studies/fi
          -o ${CMAKE_CURRENT_BINARY_DIR}/fig13 --limits-only -q)
 set_tests_properties(cli.study_fig13_parses PROPERTIES PASS_REGULAR_EXPRESSION "fig13_three_car: 64 tasks")
 add_test(NAME cli.vtk_single_car_opens_in_vtk COMMAND ${CMAKE_COMMAND} -E env
-         sh -c "$<TARGET_FILE:quakerail> run ${cases}/single_car_sine_2Hz.yaml -o ${CMAKE_CURRENT_BINARY_DIR}/vtk_car --set time.end_s=0.3 --vtk --vtk-dt 0.1 && /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/read_vtk.py ${CMAKE_CURRENT_BINARY_DIR}/vtk_car/vtk/animation.pvd 16")
+         sh -c "$<TARGET_FILE:quakerail> run ${cases}/single_car_sine_2Hz.yaml -o ${CMAKE_CURRENT_BINARY_DIR}/vtk_car --force --set time.end_s=0.3 --vtk --vtk-dt 0.1 && /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/read_vtk.py ${CMAKE_CURRENT_BINARY_DIR}/vtk_car/vtk/animation.pvd 16")
 # Rejected inputs: exit code 2 and the message (file:line), never an abort (expect_rejected.cmake).
 function(quakerail_cli_rejects name input message)
   add_test(NAME cli.rejects_${name} COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:quakerail>
@@ -46,3 +46,33 @@ quakerail_cli_rejects(missing_file /nonexistent.yaml "/nonexistent.yaml.*error")
 quakerail_cli_rejects(malformed_yaml ${CMAKE_CURRENT_SOURCE_DIR}/data/malformed.yaml "malformed.yaml:4:1: error: YAML syntax")
 quakerail_cli_rejects(bad_rail_profile ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_rail_profile.yaml
                       "bad_loop_guard.dat:3: error: profile is not monotonic.*bad_rail_profile.yaml:7:17: error: contact.rail_profile")
+
+# The console states the outcome of a derailing run (0.6 s of the 2 Hz car: derails at 0.45 s).
+add_test(NAME cli.run_states_derailment COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:quakerail>
+         -DCASE=${cases}/single_car_sine_2Hz.yaml -DOUT=${CMAKE_CURRENT_BINARY_DIR}/outcome
+         "-DARGS=--set;time.end_s=0.6" -P ${CMAKE_CURRENT_SOURCE_DIR}/check_outcome.cmake)
+# Provenance: OUTDIR/resolved_case.yaml reproduces the run byte for byte (records, vehicle file).
+add_test(NAME cli.resolved_case_reproduces COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:quakerail>
+         -DCASE=${cases}/single_car_elcentro.yaml -DOUT=${CMAKE_CURRENT_BINARY_DIR}/resolved
+         "-DARGS=--set;time.end_s=0.2;--set;solver.rtol=2e-4" -P ${CMAKE_CURRENT_SOURCE_DIR}/reproduce_resolved.cmake)
+# Used output folders, --force, and output paths that cannot be used.
+add_test(NAME cli.output_folder_rules COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:quakerail>
+         -DCASE=${cases}/two_body_stopper_damper.yaml -DOUT=${CMAKE_CURRENT_BINARY_DIR}/used_folder
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/output_folder.cmake)
+# Ctrl-C and SIGTERM: the run stops, summary.json says "interrupted", exit code 130.
+foreach(sig INT TERM)
+  add_test(NAME cli.interrupted_by_SIG${sig} COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/interrupt.py
+           $<TARGET_FILE:quakerail> ${cases}/single_car_sine_2Hz.yaml ${CMAKE_CURRENT_BINARY_DIR}/interrupted_${sig} ${sig})
+endforeach()
+# Rough edges: a mistyped subcommand, a zero frame interval, a missing results folder, an output
+# interval longer than the run.
+function(quakerail_cli_exits name code message)
+  add_test(NAME cli.${name} COMMAND ${CMAKE_COMMAND} -DCODE=${code} -DMESSAGE=${message}
+           "-DCMD=$<TARGET_FILE:quakerail>;${ARGN}" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+endfunction()
+quakerail_cli_exits(unknown_subcommand 2 "unknown subcommand 'rn' \\(did you mean run\\?\\)" rn case.yaml)
+quakerail_cli_exits(vtk_dt_zero 2 "--vtk-dt: must be > 0 s, got 0" run ${cases}/two_body_stopper_damper.yaml
+                    -o ${CMAKE_CURRENT_BINARY_DIR}/vtk_dt_zero --vtk --vtk-dt 0)
+quakerail_cli_exits(plot_missing_folder 2 "/nonexistent_results: error: results folder not found" plot /nonexistent_results)
+quakerail_cli_exits(output_dt_longer_than_run 2 "time.output_dt_s: the output interval.*time.end_s" check
+                    ${cases}/two_body_stopper_damper.yaml --set time.end_s=0.5 --set time.output_dt_s=1)

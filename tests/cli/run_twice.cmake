@@ -1,6 +1,6 @@
 # Determinism: the same case run twice gives a byte-identical timeseries.csv and a summary.json
-# that differs only in wall-time fields (wall_time_s, real_time_factor; their values are removed,
-# numbers or null). Usage: cmake -DEXE=... -DCASE=... -DOUT=... [-DARGS="--set;KEY=VALUE"] -P run_twice.cmake
+# that differs only in wall-time fields (wall_time_s, real_time_factor) and in the provenance
+# (date, command line), which are removed before comparing. Usage: cmake -DEXE=... -DCASE=... -DOUT=... [-DARGS="--set;KEY=VALUE"] -P run_twice.cmake
 foreach(i 1 2)
   file(REMOVE_RECURSE ${OUT}/run${i})
   execute_process(COMMAND ${EXE} run ${CASE} -o ${OUT}/run${i} ${ARGS} RESULT_VARIABLE rc OUTPUT_QUIET)
@@ -25,7 +25,9 @@ foreach(i 1 2)
   if(NOT n_found EQUAL 2)
     message(FATAL_ERROR "summary.json of run ${i} does not have both wall-time fields (${n_found})")
   endif()
-  string(REGEX REPLACE "\"(wall_time_s|real_time_factor)\": ([-0-9.e+]+|null)" "" s${i} "${s${i}}")
+  foreach(key wall_time_s real_time_factor provenance)  # provenance: date, host, command line differ
+    string(JSON s${i} REMOVE "${s${i}}" ${key})
+  endforeach()
 endforeach()
 if(NOT s1 STREQUAL s2)
   message(FATAL_ERROR "summary.json differs beyond wall-time fields")

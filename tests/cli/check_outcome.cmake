@@ -1,0 +1,21 @@
+# The console states the outcome of a derailing run: the final line names the first criterion,
+# wheel and time and the time reached, then a table gives the first crossing per criterion.
+# Usage: cmake -DEXE=... -DCASE=... -DOUT=... [-DARGS="--set;KEY=VALUE"] -P check_outcome.cmake
+file(REMOVE_RECURSE ${OUT})
+execute_process(COMMAND ${EXE} run ${CASE} -o ${OUT} ${ARGS} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "run failed (${rc}): ${err}")
+endif()
+file(READ ${OUT}/summary.json summary)
+string(JSON t_d GET "${summary}" derailment t_s)
+string(JSON wheel GET "${summary}" derailment wheel)
+string(JSON criterion GET "${summary}" derailment criterion)
+string(JSON end GET "${summary}" t_reached_s)
+set(line_re ": DERAILED at t = [0-9.]+ s \\(${criterion}, ${wheel}\\); ran to [0-9.]+ s, wall ")
+if(NOT out MATCHES "${line_re}")
+  message(FATAL_ERROR "the final line does not state the derailment (${criterion}, ${wheel} at ${t_d} s):\n${out}")
+endif()
+if(NOT out MATCHES "\n  criterion +first wheel +t \\[s\\] +wheels\n  ${criterion} +${wheel} +[0-9.]+ +[0-9]+\n")
+  message(FATAL_ERROR "no table of first crossings per criterion:\n${out}")
+endif()
+message(STATUS "${out}")
