@@ -16,6 +16,7 @@
 #include <fmt/format.h>
 
 #include "quakerail/io/case_file.hpp"
+#include "yaml_helpers.hpp"
 
 namespace quakerail::io {
 
@@ -41,18 +42,11 @@ struct Resolver {
   std::filesystem::path case_dir;
   std::vector<std::string> files;
 
-  std::optional<YAML::Node> value(const YAML::Node& map, const std::string& key) const {
-    if (!map.IsMap()) return std::nullopt;
-    for (const auto& kv : map)
-      if (kv.first.IsScalar() && kv.first.Scalar() == key) return kv.second;
-    return std::nullopt;
-  }
-
   YAML::Node map(const YAML::Node& in, const Schema& schema, const std::string& path) {
     YAML::Node out(YAML::NodeType::Map);
     for (const Field& f : schema.fields) {
       const std::string sub_path = path.empty() ? f.key : path + "." + f.key;
-      const std::optional<YAML::Node> v = value(in, f.key);
+      const std::optional<YAML::Node> v = detail::find_value(in, f.key);
       if (sub_path == "vehicle.file") {
         if (v && v->IsScalar()) files.push_back(absolute_from(case_dir, v->Scalar()));
         continue;
