@@ -11,21 +11,13 @@
 #include "quakerail/io/case_file.hpp"
 #include "quakerail/railway/input.hpp"
 
+#include "input_error_message.hpp"
+
 using namespace quakerail;
 
 namespace {
 
 const std::string kVehicles = std::string(QUAKERAIL_SOURCE_DIR) + "/cases/data/vehicles/";
-
-template <class F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
 
 void expect_parts(const std::string& e, const std::vector<std::string>& parts) {
   EXPECT_FALSE(e.empty()) << "the input was accepted";
@@ -142,7 +134,7 @@ TEST(VehicleFiles, WithoutAFileTheDefaultsApply) {
 TEST(VehicleFiles, MissingFileNamesItAndTheCaseKey) {
   const TempDir tmp("vehicle_missing");
   const std::string path = tmp.write("case.yaml", case_text("no/such/car.yaml"));
-  expect_parts(error_of([&] { io::load_case(path); }),
+  expect_parts(test::input_error_message([&] { io::load_case(path); }),
                {"no/such/car.yaml", "vehicle file not found", "case.yaml:4:9", "vehicle.file", "could not be used"});
 }
 
@@ -150,7 +142,7 @@ TEST(VehicleFiles, UnknownKeyInTheFileIsReportedAtTheFileLine) {
   const TempDir tmp("vehicle_unknown");
   tmp.write("car.yaml", "# a car\ncarbody:\n  mass_kg: 40000\n  mas_kg: 1\n");
   const std::string path = tmp.write("case.yaml", case_text("car.yaml"));
-  const std::string e = error_of([&] { io::load_case(path); });
+  const std::string e = test::input_error_message([&] { io::load_case(path); });
   expect_parts(e, {"car.yaml:4:3", "vehicle.carbody.mas_kg", "unknown key", "did you mean `mass_kg`"});
   EXPECT_EQ(e.find("case.yaml:4"), std::string::npos) << e;  // not located in the case
 }
@@ -159,7 +151,7 @@ TEST(VehicleFiles, OutOfRangeValueInTheFileStatesRangeAndUnit) {
   const TempDir tmp("vehicle_range");
   tmp.write("car.yaml", "bogie:\n  mass_kg: -2280\nprimary:\n  stiffness_N_per_m: [1, -2, 3]\n");
   const std::string path = tmp.write("case.yaml", case_text("car.yaml"));
-  const std::string e = error_of([&] { io::load_case(path); });
+  const std::string e = test::input_error_message([&] { io::load_case(path); });
   expect_parts(e, {"car.yaml:2:12", "vehicle.bogie.mass_kg", "must be > 0 kg", "got -2280"});
   expect_parts(e, {"car.yaml:4:26", "vehicle.primary.stiffness_N_per_m[1]", ">= 0 N/m"});
 }
@@ -168,14 +160,14 @@ TEST(VehicleFiles, ChecksBeyondTheSchemaAreLocatedInTheFile) {
   const TempDir tmp("vehicle_semantic");
   tmp.write("car.yaml", "geometry:\n  wheelbase_m: 18\n");
   const std::string path = tmp.write("case.yaml", case_text("car.yaml"));
-  expect_parts(error_of([&] { io::load_case(path); }), {"car.yaml:2:16", "vehicle.geometry.wheelbase_m", "shorter"});
+  expect_parts(test::input_error_message([&] { io::load_case(path); }), {"car.yaml:2:16", "vehicle.geometry.wheelbase_m", "shorter"});
 }
 
 TEST(VehicleFiles, FileKeyInsideAVehicleFileIsAnError) {
   const TempDir tmp("vehicle_nested");
   tmp.write("car.yaml", "carbody: {mass_kg: 40000}\nfile: other.yaml\n");
   const std::string path = tmp.write("case.yaml", case_text("car.yaml"));
-  expect_parts(error_of([&] { io::load_case(path); }),
+  expect_parts(test::input_error_message([&] { io::load_case(path); }),
                {"car.yaml:2:1", "cannot name another vehicle file", "case.yaml:4:9", "vehicle.file"});
 }
 
@@ -183,9 +175,9 @@ TEST(VehicleFiles, FileThatIsNotAMapOrNotYamlIsAnError) {
   const TempDir tmp("vehicle_notmap");
   tmp.write("list.yaml", "- carbody\n- bogie\n");
   tmp.write("broken.yaml", "carbody: {mass_kg: [1, 2\n");
-  expect_parts(error_of([&] { io::load_case(tmp.write("a.yaml", case_text("list.yaml"))); }),
+  expect_parts(test::input_error_message([&] { io::load_case(tmp.write("a.yaml", case_text("list.yaml"))); }),
                {"list.yaml:1:1", "expected a map of vehicle keys", "a.yaml:4:9"});
-  expect_parts(error_of([&] { io::load_case(tmp.write("b.yaml", case_text("broken.yaml"))); }),
+  expect_parts(test::input_error_message([&] { io::load_case(tmp.write("b.yaml", case_text("broken.yaml"))); }),
                {"broken.yaml:", "YAML syntax", "b.yaml:4:9"});
   // An empty vehicle file is an empty map: the defaults.
   tmp.write("empty.yaml", "# nothing yet\n");
@@ -197,7 +189,7 @@ TEST(VehicleFiles, FileThatIsNotAMapOrNotYamlIsAnError) {
 namespace {
 
 std::string stopper_error(const std::string& stoppers_yaml) {
-  return error_of([&] {
+  return test::input_error_message([&] {
     const io::Document doc = io::Document::load_string("stoppers:\n" + stoppers_yaml, "car.yaml");
     railway::read_vehicle(io::View(doc, railway::vehicle_schema()));
   });

@@ -10,22 +10,13 @@
 #include "quakerail/excitation/record_processing.hpp"
 #include "quakerail/railway/input.hpp"
 
+#include "input_error_message.hpp"
+
 using namespace quakerail;
 
 namespace {
 
 const std::string kCaseDir = std::string(QUAKERAIL_SOURCE_DIR) + "/cases";
-
-// The message of the InputError thrown by `f`, or "" if none.
-template <class F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
 
 railway::VehicleParameters vehicle_from(const std::string& text, const std::vector<std::string>& sets = {}) {
   io::Document doc = io::Document::load_string(text, "vehicle.yaml");
@@ -82,27 +73,27 @@ stoppers:
 }
 
 TEST(RailwayInput, BadValuesNameFileLineAndKey) {
-  const std::string neg = error_of([] { vehicle_from("wheelset:\n  mass_kg: 1935\nbogie:\n  mass_kg: -2700\n"); });
+  const std::string neg = test::input_error_message([] { vehicle_from("wheelset:\n  mass_kg: 1935\nbogie:\n  mass_kg: -2700\n"); });
   EXPECT_NE(neg.find("vehicle.yaml:4:"), std::string::npos) << neg;
   EXPECT_NE(neg.find("bogie.mass_kg"), std::string::npos) << neg;
   EXPECT_NE(neg.find("kg"), std::string::npos) << neg;
 
-  const std::string unknown = error_of([] { vehicle_from("carbdy:\n  mass_kg: 37200\n"); });
+  const std::string unknown = test::input_error_message([] { vehicle_from("carbdy:\n  mass_kg: 37200\n"); });
   EXPECT_NE(unknown.find("vehicle.yaml:1:1"), std::string::npos) << unknown;
   EXPECT_NE(unknown.find("did you mean `carbody`"), std::string::npos) << unknown;
 
-  const std::string nested = error_of([] { vehicle_from("primary:\n  stifness_N_per_m: [1, 2, 3]\n"); });
+  const std::string nested = test::input_error_message([] { vehicle_from("primary:\n  stifness_N_per_m: [1, 2, 3]\n"); });
   EXPECT_NE(nested.find("vehicle.yaml:2:3"), std::string::npos) << nested;
   EXPECT_NE(nested.find("primary.stifness_N_per_m"), std::string::npos) << nested;
 
   // Checks beyond the schema are located as well.
-  const std::string overlap = error_of([] { vehicle_from("geometry:\n  wheelbase_m: 18\n"); });
+  const std::string overlap = test::input_error_message([] { vehicle_from("geometry:\n  wheelbase_m: 18\n"); });
   EXPECT_NE(overlap.find("vehicle.yaml:2:"), std::string::npos) << overlap;
   EXPECT_NE(overlap.find("geometry.wheelbase_m"), std::string::npos) << overlap;
-  const std::string inertia = error_of([] { vehicle_from("bogie:\n  inertia_kgm2: [1, 1, 5]\n"); });
+  const std::string inertia = test::input_error_message([] { vehicle_from("bogie:\n  inertia_kgm2: [1, 1, 5]\n"); });
   EXPECT_NE(inertia.find("vehicle.yaml:2:"), std::string::npos) << inertia;
 
-  const std::string piece = error_of([] { track_from("rail_piece_length_m: 0.2\n"); });
+  const std::string piece = test::input_error_message([] { track_from("rail_piece_length_m: 0.2\n"); });
   EXPECT_NE(piece.find("track.yaml:1:"), std::string::npos) << piece;
   EXPECT_NE(piece.find("rail_piece_length_m"), std::string::npos) << piece;
 }
@@ -119,7 +110,7 @@ TEST(RailwayInput, SineInMillimetresBecomesASineMotionInMetres) {
   EXPECT_EQ(z.sines[0].axis, 2);
   EXPECT_DOUBLE_EQ(z.sines[0].cycles, 2);
   EXPECT_DOUBLE_EQ(z.sines[0].start_s, 1);
-  const std::string missing = error_of([] { excitation_from("sine:\n  amplitude_mm: 5\n"); });
+  const std::string missing = test::input_error_message([] { excitation_from("sine:\n  amplitude_mm: 5\n"); });
   EXPECT_NE(missing.find("case.yaml:2:"), std::string::npos) << missing;
   EXPECT_NE(missing.find("frequency_hz"), std::string::npos) << missing;
 }
@@ -152,11 +143,11 @@ records:
 }
 
 TEST(RailwayInput, BadRecordsNameTheCaseFileLine) {
-  const std::string missing = error_of([] { excitation_from("records:\n  - file: no/such/record.AT2\n"); });
+  const std::string missing = test::input_error_message([] { excitation_from("records:\n  - file: no/such/record.AT2\n"); });
   EXPECT_NE(missing.find("record.AT2"), std::string::npos) << missing;
   EXPECT_NE(missing.find("case.yaml:2:"), std::string::npos) << missing;
   EXPECT_NE(missing.find("records[0].file"), std::string::npos) << missing;
-  const std::string unit = error_of(
+  const std::string unit = test::input_error_message(
       [] { excitation_from("records:\n  - file: data/ground_motions/RSN6_IMPVALL.I_I-ELC180.AT2\n    unit: mps2\n"); });
   EXPECT_NE(unit.find("case.yaml:3:"), std::string::npos) << unit;
   EXPECT_NE(unit.find("always in g"), std::string::npos) << unit;
