@@ -72,6 +72,13 @@ InterruptGuard::~InterruptGuard() {
 
 bool InterruptGuard::requested() { return g_stop != 0; }
 
+// The body named by the run's left_structure event.
+static std::string left_structure_body(const solve::RunResult& r) {
+  for (const model::EventRecord& ev : r.events)
+    if (ev.left_structure) return ev.element;
+  return "a body";
+}
+
 std::string outcome_report(const io::Case& c, const solve::RunResult& r) {
   std::string first;
   if (r.derailed()) {
@@ -86,6 +93,9 @@ std::string outcome_report(const io::Case& c, const solve::RunResult& r) {
   else if (r.interrupted)
     outcome = fmt::format("INTERRUPTED at t = {:.3f} s of {:.3f} s{}", r.t_reached_s, c.run.t_end_s,
                           r.derailed() ? "; " + first : monitored ? "; not derailed so far" : "");
+  else if (r.left_structure)
+    outcome = fmt::format("{}; ended at {:.3f} s: {} left the modelled structure",
+                          r.derailed() ? first : "ok, not derailed", r.t_reached_s, left_structure_body(r));
   else
     outcome = fmt::format("{}; ran to {:.3f} s", r.derailed() ? first : monitored ? "ok, not derailed" : "ok",
                           r.t_reached_s);

@@ -166,6 +166,9 @@ nlohmann::json run_summary(const Case& c, const solve::RunResult& r, const std::
   nlohmann::json events = nlohmann::json::array();
   for (const auto& e : r.events) events.push_back({{"t_s", e.t_s}, {"element", e.element}, {"what", e.what}});
   j["events"] = events;
+  j["left_structure"] = nullptr;  // the body that left the modelled structure and ended the run
+  for (const auto& e : r.events)
+    if (e.left_structure) j["left_structure"] = {{"t_s", e.t_s}, {"body", e.element}, {"what", e.what}};
   j["derailed"] = r.derailed();
   if (r.derailed()) {
     const auto& d = r.derailments.front();

@@ -63,6 +63,11 @@ static double threshold(double s, double b, bool above) {
   return above ? s - b + kSwitchHysteresis_m : s - b - kSwitchHysteresis_m;
 }
 
+// CG of body b in the frame of envelope e's section [m].
+static Vec3 position_in_section(const StructureEnvelope& e, int b, const Workspace& ws) {
+  return ws.R_WB[e.section_body].transpose() * (ws.p_W[b] - ws.p_W[e.section_body]);
+}
+
 bool root_functions(const Model& m, Modes& modes, double t, const double* y, double* g,
                     Workspace& ws) {
   compute_kinematics(m, modes, t, y, ws);
@@ -112,6 +117,16 @@ bool root_functions(const Model& m, Modes& modes, double t, const double* y, dou
     g[r0 + 2] = masked(modes, r0 + 2, r.y() + d.drop_limit_m);
     finite = finite && std::isfinite(g[r0]) && std::isfinite(g[r0 + 1]) && std::isfinite(g[r0 + 2]);
   }
+  int r = m.se_root_offset;
+  for (const StructureEnvelope& e : m.structure_envelopes)
+    for (int b : e.bodies) {
+      const Vec3 p = position_in_section(e, b, ws);
+      g[r] = masked(modes, r, p.y() - e.y_min_m);
+      g[r + 1] = masked(modes, r + 1, e.y_max_m - p.y());
+      g[r + 2] = masked(modes, r + 2, p.z() - e.z_min_m);
+      finite = finite && std::isfinite(p.squaredNorm());
+      r += 3;
+    }
   return finite;
 }
 
@@ -216,6 +231,24 @@ EventRecord apply_root(const Model& m, Modes& modes, int root, int direction, do
     if (outward) ev.criterion = crit;
     return ev;
   }
+  // Structure envelopes: a body's CG crossing a bound outwards ends the run.
+  int r = m.se_root_offset;
+  for (const StructureEnvelope& e : m.structure_envelopes)
+    for (int b : e.bodies) {
+      if (root >= r && root < r + 3) {
+        static const char* kBound[3] = {"y_min", "y_max", "z_min"};
+        static const char* kWhere[3] = {"beyond the structure's edge (-Y)", "beyond the structure's edge (+Y)",
+                                        "below the deck"};
+        const int which = root - r;
+        const double bound = which == 0 ? e.y_min_m : which == 1 ? e.y_max_m : e.z_min_m;
+        ev.element = m.bodies[b].name;
+        ev.what = std::string("left_structure: CG ") + kWhere[which] + ", " + kBound[which] + " = " +
+                  std::to_string(bound) + " m of " + m.bodies[e.section_body].name;
+        ev.left_structure = direction < 0;
+        return ev;
+      }
+      r += 3;
+    }
   ev.element = "?";
   ev.what = "unknown root " + std::to_string(root);
   return ev;

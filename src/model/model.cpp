@@ -159,6 +159,23 @@ void compile(Model& m) {
     m.n_roots += 3;
   }
 
+  // Structure envelopes: three roots per watched body, which must start inside.
+  m.se_root_offset = m.n_roots;
+  for (const StructureEnvelope& e : m.structure_envelopes) {
+    check_body_index(m, e.section_body, e.name);
+    if (!(e.y_min_m < e.y_max_m))
+      throw std::invalid_argument("compile: structure envelope '" + e.name + "' needs y_min < y_max");
+    const Body& section = m.bodies[e.section_body];
+    for (int b : e.bodies) {
+      check_body_index(m, b, e.name);
+      const Vec3 p = reference_rotation(section).transpose() * (m.bodies[b].position0_W - section.position0_W);
+      if (!(p.y() > e.y_min_m && p.y() < e.y_max_m && p.z() > e.z_min_m))
+        throw std::invalid_argument("compile: body '" + m.bodies[b].name + "' starts outside structure envelope '" +
+                                    e.name + "'");
+      m.n_roots += 3;
+    }
+  }
+
   // Times where a prescribed motion has a kink or jump (restart the integrator there).
   m.breakpoints_s.clear();
   for (const Motion& mo : m.motions) {

@@ -269,6 +269,15 @@ CarLayout add_car(Model& m, const VehicleParameters& v, const TrackParameters& t
   add_primary(B, v, g, st, L);
   add_secondary(B, v, g, st, L);
   add_fasteners(B, v, t, g, st, L);
+  // The modelled structure under the car: its vehicle bodies must stay on it (left_structure).
+  model::StructureEnvelope env;
+  env.name = prefix + "structure";
+  env.section_body = L.section;
+  env.y_min_m = t.structure_right_edge_y_m;
+  env.y_max_m = t.structure_left_edge_y_m;
+  env.z_min_m = -t.deck_top_below_slab_top_m;
+  env.bodies = {L.carbody, L.bogies[0], L.bogies[1], L.wheelsets[0], L.wheelsets[1], L.wheelsets[2], L.wheelsets[3]};
+  m.structure_envelopes.push_back(env);
   return L;
 }
 

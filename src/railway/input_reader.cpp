@@ -139,6 +139,9 @@ TrackParameters read_track(const io::View& v) {
   t.fastener_stiffness_N_per_m = v.vec3("fastener_stiffness_N_per_m");
   t.fastener_damping_Ns_per_m = v.vec3("fastener_damping_Ns_per_m");
   t.fastening_height_m = v.number("fastening_height_m");
+  t.structure_left_edge_y_m = v.number("structure_left_edge_y_m");
+  t.structure_right_edge_y_m = v.number("structure_right_edge_y_m");
+  t.deck_top_below_slab_top_m = v.number("deck_top_below_slab_top_m");
   issues.check(t.rail_piece_length_m >= 0.5 * t.fastener_spacing_m, v, "rail_piece_length_m",
                "must be at least half a fastener spacing (" + num(t.fastener_spacing_m) +
                    " m) so that the piece has a fastener");

@@ -187,6 +187,12 @@ RailwaySchemas::RailwaySchemas() {
           .doc("cx, cy, cz per fastener [pub: cz CRTS 52 kN s/m; assumed cx, cy]"),
       number("fastening_height_m", "m").min(0).def(num(t.fastening_height_m))
           .doc("rail pad + base plate between rail foot and slab top; slab top at -(rail_height_m + this) [assumed]"),
+      number("structure_left_edge_y_m", "m").min_exclusive(0).def(num(t.structure_left_edge_y_m))
+          .doc("modelled structure, +Y edge from the track centreline (a vehicle body's CG beyond it ends the run: left_structure) [assumed: parapet inner face ~3 m]"),
+      number("structure_right_edge_y_m", "m").max_exclusive(0).def(num(t.structure_right_edge_y_m))
+          .doc("modelled structure, -Y edge [assumed: adjacent track 4.3 m away (pub) + 3 m to its parapet]"),
+      number("deck_top_below_slab_top_m", "m").min_exclusive(0).def(num(t.deck_top_below_slab_top_m))
+          .doc("viaduct deck top below the slab top (a vehicle body's CG below it ends the run: left_structure) [derived: slab 0.16 + CA mortar 0.05 + roadbed 0.30 (assumed)]"),
   }};
 
   // Excitation.

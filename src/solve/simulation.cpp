@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <exception>
 
 namespace quakerail::solve {
@@ -14,6 +15,14 @@ static void record_derailment(RunResult& res, const model::EventRecord& ev) {
   for (const Derailment& d : res.derailments)
     if (d.wheel == ev.element && d.criterion == ev.criterion) return;
   res.derailments.push_back({ev.t_s, ev.element, ev.criterion});
+}
+
+// World position of a body's CG from the state, "x, y, z" [m].
+static std::string position_text(const model::Model& model, const std::string& body, const std::vector<double>& y) {
+  const model::Body& b = model.bodies[model.body_index(body)];
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "%.3f, %.3f, %.3f", y[b.q_offset], y[b.q_offset + 1], y[b.q_offset + 2]);
+  return buf;
 }
 
 RunResult simulate(const model::Model& model, const SolverOptions& solver, const RunOptions& opts,
@@ -62,7 +71,11 @@ RunResult simulate(const model::Model& model, const SolverOptions& solver, const
       if (adv.status == Advance::Status::Root) {
         for (int r = 0; r < static_cast<int>(adv.root_dirs.size()); ++r) {
           if (adv.root_dirs[r] == 0) continue;
-          const model::EventRecord ev = model::apply_root(model, sys.modes(), r, adv.root_dirs[r], adv.event_t);
+          model::EventRecord ev = model::apply_root(model, sys.modes(), r, adv.root_dirs[r], adv.event_t);
+          if (ev.left_structure) {
+            res.left_structure = true;
+            ev.what += ", at (" + position_text(model, ev.element, y) + ") m";
+          }
           res.events.push_back(ev);
           if (observer) observer->event(ev);
           record_derailment(res, ev);
@@ -73,7 +86,7 @@ RunResult simulate(const model::Model& model, const SolverOptions& solver, const
         }
         arm_phase();
         integrator->restart(t, y.data());
-        if (opts.stop_at_derailment && res.derailed()) {
+        if (res.left_structure || (opts.stop_at_derailment && res.derailed())) {
           if (observer) observer->sample(t, y.data(), sys.modes());
           break;
         }

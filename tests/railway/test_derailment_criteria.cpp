@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <algorithm>
 #include <cstdio>
 
 #include "quakerail/io/case_file.hpp"
@@ -86,4 +87,39 @@ TEST(DerailmentCriteria, WheelRolledAboutItsContactPointShowsNoLateralDisplaceme
   EXPECT_NEAR(d_left.y() - d0_left.y(), 0.0, 0.5e-3) << "nor up";
   EXPECT_GT(std::abs(axle_after.y() - axle_before.y()), 15e-3) << "on the axle line the same roll reads as a shift";
   EXPECT_NEAR(d_right.y() - d0_right.y(), (P_right - P).norm() * std::sin(-phi), 2e-3) << "the other wheel lifts";
+}
+
+// The flagship case (seed paper Fig. 10 input): the car overturns after the shaking and leaves
+// the modelled structure; the run ends there with left_structure, status ok, instead of the car
+// falling through empty space. Until then every vehicle body's CG stays above the deck top.
+TEST(DerailmentCriteria, OverturnedCarEndsTheRunWhenItLeavesTheStructure) {
+  const io::Case c = io::load_case(base_case(), {});
+  const model::Model& m = c.model;
+  ASSERT_EQ(m.structure_envelopes.size(), 1u);
+  const model::StructureEnvelope& env = m.structure_envelopes.front();
+  std::vector<double> y = model::reference_state(m);
+  ASSERT_TRUE(solve::solve_static_equilibrium(m, 0.0, y).converged);
+
+  struct Lowest : solve::Observer {
+    const model::Model& m;
+    const model::StructureEnvelope& env;
+    model::Workspace ws;
+    double z_min = 1e9;
+    Lowest(const model::Model& model, const model::StructureEnvelope& e) : m(model), env(e), ws(model) {}
+    void sample(double t, const double* y, const model::Modes& modes) override {
+      model::compute_kinematics(m, modes, t, y, ws);
+      for (int b : env.bodies)
+        z_min = std::min(z_min, (ws.R_WB[env.section_body].transpose() * (ws.p_W[b] - ws.p_W[env.section_body])).z());
+    }
+  } lowest(m, env);
+  const solve::RunResult r = solve::simulate(m, c.solver, c.run, y, &lowest);
+  ASSERT_TRUE(r.ok) << r.failure;
+  ASSERT_TRUE(r.left_structure);
+  const model::EventRecord& last = r.events.back();
+  std::printf("  ended at %.3f s: %s %s; lowest vehicle CG %.3f m below the slab top\n", r.t_reached_s,
+              last.element.c_str(), last.what.c_str(), -lowest.z_min);
+  EXPECT_TRUE(last.left_structure);
+  EXPECT_LT(r.t_reached_s, c.run.t_end_s);
+  EXPECT_TRUE(r.derailed());
+  EXPECT_GE(lowest.z_min, env.z_min_m - 1e-6) << "no vehicle body below the deck while the run goes on";
 }

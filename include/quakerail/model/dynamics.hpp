@@ -95,6 +95,7 @@ struct EventRecord {
   std::string element;
   std::string what;        // e.g. "segment 1 -> 2", "damping off"
   std::string criterion;   // derailment events only: "lateral_70mm" style name, else empty
+  bool left_structure = false;  // a body crossed a StructureEnvelope bound: the run ends here
 };
 
 /// Relative lateral and vertical wheel/rail displacement of a monitor (dy, dz) [m].

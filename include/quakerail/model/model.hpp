@@ -194,6 +194,20 @@ struct DerailmentMonitor {
   double lateral_ref_m = 0, vertical_ref_m = 0;
 };
 
+/// The modelled structure under a section, as bounds in the section body's frame (origin on the
+/// slab top): a body whose CG crosses one — below z_min (through the deck) or beyond y_min / y_max
+/// (past a parapet or the structure's edge) — has left what the model can carry it on. The run
+/// ends there with a `left_structure` event naming the body and its position; three roots per
+/// body (y - y_min, y_max - y, z - z_min). Every body must start inside.
+struct StructureEnvelope {
+  std::string name;             // e.g. "car1.structure"
+  int section_body = 0;         // the section (prescribed body) whose frame holds the bounds
+  double y_min_m = -3.0;        // [m]
+  double y_max_m = 3.0;         // [m]
+  double z_min_m = -1.0;        // [m]
+  std::vector<int> bodies;      // bodies watched
+};
+
 /// A target frame fixed in a body: rotation and origin in the body frame.
 struct BodyFrame {
   int body = 0;
@@ -230,6 +244,7 @@ struct Model {
   std::vector<WindowedDamper> windowed_dampers;
   std::vector<Coupler> couplers;
   std::vector<DerailmentMonitor> derailment_monitors;
+  std::vector<StructureEnvelope> structure_envelopes;
   std::vector<WheelContact> wheel_contacts;
   Vec3 gravity_W{0, 0, -9.80665};   // [m/s^2]
   ImexSplit split;
@@ -242,6 +257,7 @@ struct Model {
   std::vector<int> wd_root_offset;  // first root of each windowed damper
   std::vector<int> cp_root_offset;  // first root of each coupler (buffer 1, then buffer 2)
   int dm_root_offset = 0;           // first derailment root; 3 per monitor (dy-, dy+, dz)
+  int se_root_offset = 0;           // first structure-envelope root; 3 per watched body
   std::vector<double> breakpoints_s;  // times where a prescribed motion is not smooth [s]
 
   int body_index(const std::string& name) const;  // -1 if absent

@@ -215,6 +215,17 @@ struct TrackParameters {
   double fastening_height_m = 0.030;       // assumed: rail pad + base plate + grout pad between
                                            //   rail foot and slab top [m]
 
+  /// The modelled structure (a body whose CG leaves it ends the run, `left_structure`): this track
+  /// is the +Y track of a double-track viaduct, with its parapet on the +Y side and the adjacent
+  /// track on the -Y side; lateral bounds from the track centreline, depth below the slab top.
+  double structure_left_edge_y_m = 3.0;     // assumed: parapet inner face ~3 m from the track
+                                            //   centre on the outer side (PARAMETERS.md) [m]
+  double structure_right_edge_y_m = -7.3;   // assumed: beyond the adjacent track, 4.3 m away (pub:
+                                            //   later Shinkansen lines), and its 3 m to the far
+                                            //   parapet (assumed) [m]
+  double deck_top_below_slab_top_m = 0.51;  // derived: track slab 0.16 (pub, recalled) + CA mortar
+                                            //   0.05 (pub, typical) + roadbed 0.30 (assumed) [m]
+
   /// Height of the slab-top surface in the track frame: below the rail foot by the fastening [m].
   double slab_top_z_m() const { return -(rail_height_m + fastening_height_m); }
   /// Fasteners per rail piece: the whole spacings that fit in the piece (at least 1).

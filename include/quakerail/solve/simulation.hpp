@@ -43,6 +43,7 @@ struct RunResult {
   std::vector<model::EventRecord> events;
   std::vector<Derailment> derailments;   // first crossing of each criterion by each wheel, in time order
   bool derailed() const { return !derailments.empty(); }
+  bool left_structure = false;  // ended by a body leaving the modelled structure (events say which)
 };
 
 /// Integrates from y0 at opts.t_start_s to opts.t_end_s. Numerical failure is not thrown: the
