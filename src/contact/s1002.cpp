@@ -1,6 +1,6 @@
 // The S1002 wheel profile (EN 13715) from its piecewise analytic definition.
 //
-// Coefficients and section limits from shared/reference/PARAMETERS.md (S and F in mm, flange at
+// Coefficients and section limits from docs/reference_data.md (S and F in mm, flange at
 // negative S). Polynomial and straight sections are sampled uniformly in S; the circle sections
 // (D, F, G, H) uniformly in angle, so that the vertical tangent at the flange back (S = -70) is
 // represented exactly.

@@ -2,7 +2,7 @@
 # earlier results can be reproduced and as a second, lighter and stiffer-primary car.
 #
 # What it is: CRH6 EMU masses and inertias on a generic high-speed-rail suspension set, with
-# assumed stoppers, anti-roll bar and traction rod. Sources (reference/PARAMETERS.md):
+# assumed stoppers, anti-roll bar and traction rod. Sources (docs/reference_data.md):
 #   CRH6 EMU: Adv. Civ. Eng. 2020, 4515319 ("CRH6")
 #   generic HSR set: Math. Probl. Eng. 2019, 7163732 ("generic set")
 # Labels: pub = read in that source; derived = computed from published numbers; assumed = no

@@ -4,7 +4,7 @@
 # Shinkansen design, and this is the most complete public parameter set of a Shinkansen-lineage
 # car found. Source of every "pub" value: a public CRH380A model-parameter file (2023) (MATLAB,
 # written against a SIMPACK model of the car and a CRH2-380 document; the repository's authorship
-# is not verified), as transcribed in reference/PARAMETERS.md, section "CRH380A set".
+# is not verified), as transcribed in docs/reference_data.md, section "Published vehicle sets".
 # Heights above rail top. Units are in the key names (SI).
 #
 # Labels: pub = read in that source; derived = computed from published numbers (computation
@@ -38,7 +38,7 @@
 #             26 / 32 / 38 / 44 / 48 mm, mirrored .................................... pub
 #             ... damping 70 kN s/m: ~10 % of critical for half the carbody (20.4 t) on the
 #             end slope 5.875 MN/m (69 kN s/m) ..................................... assumed
-#             axle-box lateral: gap 10 mm, then 10 MN/m (PARAMETERS.md) ............... assumed
+#             axle-box lateral: gap 10 mm, then 10 MN/m (docs/reference_data.md) ............... assumed
 #             ... damping 20 kN s/m: ~10 % of critical, half a wheelset on 10 MN/m .... assumed
 #             bump stop per air spring: 0.7 kN at 25 mm, 30 kN at 45 mm (the file's
 #             earlier version) ........................................................ pub

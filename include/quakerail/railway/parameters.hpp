@@ -1,6 +1,6 @@
 // Railway level, parameters: a Shinkansen-class vehicle and the slab track under it, in SI.
 //
-// Every default carries its provenance (reference/PARAMETERS.md in the shared folder):
+// Every default carries its provenance (docs/reference_data.md):
 //   pub:      read in a published source (named);
 //   derived:  computed from published numbers (the computation is given);
 //   assumed:  no public Shinkansen value found; a plausible engineering value with its reason.
@@ -38,7 +38,7 @@ struct StopperLaw {
 };
 
 /// One vehicle: carbody, two bogie frames, four wheelsets and the suspension between them.
-/// Defaults: the Shinkansen-class reference car, from the CRH380A set of PARAMETERS.md ("a public
+/// Defaults: the Shinkansen-class reference car, from the CRH380A set of docs/reference_data.md ("a public
 /// CRH380A model-parameter file (2023)", the CRH2/CRH380A family built from the E2-1000
 /// Shinkansen; cited below as "CRH380A file"), mapped onto this model as docs/vehicle_model.md
 /// says. cases/data/vehicles/shinkansen_reference.yaml holds the same numbers (a test keeps them
@@ -105,7 +105,7 @@ struct VehicleParameters {
     // ~10 % of critical for half the carbody on the end slope 5.875 MN/m (69 kN s/m).
     StopperLaw carbody_bogie_lateral{{0.020, 0.026, 0.032, 0.038, 0.044, 0.048},
                                      {0, 2e3, 5e3, 11e3, 25.5e3, 49e3}, 70e3};
-    // assumed (PARAMETERS.md), per axle box: free gap 10 mm, then 10 MN/m; damping assumed:
+    // assumed (docs/reference_data.md), per axle box: free gap 10 mm, then 10 MN/m; damping assumed:
     // ~10 % of critical for half a wheelset (951 kg) on 10 MN/m (19.5 kN s/m). The point at
     // 15 mm lies on the line; it makes the first engaged segment, over which the damping ramps
     // in (model.hpp, MultilinearSpring), 5 mm long.
@@ -141,7 +141,7 @@ struct VehicleParameters {
   bool operator==(const VehicleParameters&) const = default;
 };
 
-/// The earlier default: CRH6 EMU masses on the generic HSR suspension set (PARAMETERS.md), as
+/// The earlier default: CRH6 EMU masses on the generic HSR suspension set (docs/reference_data.md), as
 /// cases/data/vehicles/crh6_type.yaml holds it (a test keeps them equal).
 inline VehicleParameters crh6_type_vehicle() {
   VehicleParameters v;
@@ -197,7 +197,7 @@ struct TrackParameters {
   double rail_origin_z_m = 0.0;                 // pub: rail top is the track-frame origin
   double rail_height_m = 0.174;            // pub: JIS E 1120 60 kg rail [m]
   double rail_foot_width_m = 0.145;        // pub: JIS E 1120 60 kg rail [m]
-  double rail_mass_per_length_kg_per_m = 60.34;  // pub: UIC60 (PARAMETERS.md: 60E1 60.2, JIS
+  double rail_mass_per_length_kg_per_m = 60.34;  // pub: UIC60 (docs/reference_data.md: 60E1 60.2, JIS
                                                  //   60 kg 60.8) [kg/m]
   double rail_density_kg_per_m3 = 7850;    // pub: rail steel [kg/m^3]
   double rail_second_moment_y_m4 = 30.55e-6;  // pub: UIC60 about the horizontal axis [m^4]
@@ -207,7 +207,7 @@ struct TrackParameters {
                                            //   a beam on elastic foundation (docs) [m]
   double fastener_spacing_m = 0.625;       // pub: ~0.625 m (CRTS 0.629 m) [m]
   Vec3 fastener_stiffness_N_per_m{20e6,    // assumed: longitudinal rail restraint per fastener
-                                  30e6,    // assumed: lateral, within 20-50 MN/m (PARAMETERS.md)
+                                  30e6,    // assumed: lateral, within 20-50 MN/m (docs/reference_data.md)
                                   30e6};   // pub: RTRI Type-8 direct fastening, vertical [N/m]
   Vec3 fastener_damping_Ns_per_m{50e3,     // assumed: as vertical
                                  50e3,     // assumed: as vertical
@@ -219,7 +219,7 @@ struct TrackParameters {
   /// is the +Y track of a double-track viaduct, with its parapet on the +Y side and the adjacent
   /// track on the -Y side; lateral bounds from the track centreline, depth below the slab top.
   double structure_left_edge_y_m = 3.0;     // assumed: parapet inner face ~3 m from the track
-                                            //   centre on the outer side (PARAMETERS.md) [m]
+                                            //   centre on the outer side (docs/reference_data.md) [m]
   double structure_right_edge_y_m = -7.3;   // assumed: beyond the adjacent track, 4.3 m away (pub:
                                             //   later Shinkansen lines), and its 3 m to the far
                                             //   parapet (assumed) [m]
