@@ -12,7 +12,9 @@ add_library(quakerail_contact STATIC
   wheel_contact_model.cpp
   wheel_contact_eval.cpp
   wheel_contact_jacobian.cpp
-  contact_kinematics.cpp)
+  contact_kinematics.cpp
+  part_shapes.cpp
+  part_contact.cpp)
 add_library(quakerail::contact ALIAS quakerail_contact)
 target_include_directories(quakerail_contact PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(quakerail_contact

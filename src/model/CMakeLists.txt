@@ -6,6 +6,7 @@ add_library(quakerail_model STATIC
   equations_of_motion.cpp
   events.cpp
   couplers.cpp
-  wheel_contacts.cpp)
+  wheel_contacts.cpp
+  part_contacts.cpp)
 add_library(quakerail::model ALIAS quakerail_model)
 target_link_libraries(quakerail_model PUBLIC quakerail_common quakerail_excitation quakerail_contact PRIVATE quakerail_warnings)

@@ -28,6 +28,10 @@ Workspace::Workspace(const Model& m)
     wc_result.push_back(contact::make_result(*c.contact));
     wc_motion.emplace_back(c.targets.size());
   }
+  for (const PartContact& c : m.part_contacts) {
+    pc_workspace.push_back(contact::make_part_workspace(*c.vehicle_part));
+    pc_result.emplace_back();
+  }
 }
 
 // Free body: m a = F + m g;  I dw/dt = tau - w x I w  (body axes);  dq/dt from the Cardan map.
@@ -114,6 +118,7 @@ void rhs(const Model& m, const Modes& modes, Part part, double t, const double* 
   for (int k = m.nq + m.nv; k < m.n_state(); ++k) ydot[k] = 0.0;
   apply_elements(m, modes, part, ws);
   apply_wheel_contacts(m, part, y, ydot, ws);
+  apply_part_contacts(m, part, y, ydot, ws);
 
   // Which of the body terms belong to this part of the split.
   auto in_part = [part](bool implicit) {

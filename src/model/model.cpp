@@ -39,6 +39,17 @@ static Vec3 reference_point_W(const Model& m, const Attachment& a) {
   return b.position0_W + reference_rotation(b) * a.p_B;
 }
 
+// Pose of a part contact's vehicle-part frame in its track-part frame at the reference pose.
+static contact::Pose reference_part_pose(const Model& m, const PartContact& c) {
+  auto frame_W = [&](const BodyFrame& f) {
+    const Body& b = m.bodies[f.body];
+    const Mat3 R = reference_rotation(b);
+    return contact::Pose{R * f.R_B, b.position0_W + R * f.p_B};
+  };
+  const contact::Pose V = frame_W(c.vehicle), T = frame_W(c.track);
+  return contact::Pose{T.R.transpose() * V.R, T.R.transpose() * (V.p - T.p)};
+}
+
 static double reference_stroke(const Model& m, const Stroke& s) {
   const Vec3 d = reference_point_W(m, s.b) - reference_point_W(m, s.a);
   if (s.measure == StrokeMeasure::Distance) return d.norm();
@@ -148,6 +159,20 @@ void compile(Model& m) {
     m.nz += static_cast<int>(c.contact->bristle_state_count());
   }
 
+  // Part contacts: two bristle states each; no part may start more than 1 mm inside another.
+  for (PartContact& c : m.part_contacts) {
+    check_body_index(m, c.vehicle.body, c.name);
+    check_body_index(m, c.track.body, c.name);
+    if (!c.vehicle_part || !c.track_part) throw std::invalid_argument("compile: part contact '" + c.name + "' has no parts");
+    c.z_offset = m.nq + m.nv + m.nz;
+    m.nz += 2;
+    const double clearance = contact::part_clearance(*c.vehicle_part, *c.track_part, reference_part_pose(m, c));
+    if (clearance < -1e-3)
+      throw std::invalid_argument("compile: parts '" + c.vehicle_part->name + "' and '" + c.track_part->spec.name +
+                                  "' overlap by " + std::to_string(-clearance * 1e3) +
+                                  " mm at the reference pose (at most 1 mm allowed); move one of them");
+  }
+
   // Derailment monitors: reference displacements and three roots each.
   m.dm_root_offset = m.n_roots;
   for (DerailmentMonitor& d : m.derailment_monitors) {
@@ -208,6 +233,8 @@ std::string state_name(const Model& m, int i) {
   for (const WheelContact& c : m.wheel_contacts)
     if (i >= c.z_offset && i < c.z_offset + static_cast<int>(c.contact->bristle_state_count()))
       return c.name + ".bristle[" + std::to_string(i - c.z_offset) + "]";
+  for (const PartContact& c : m.part_contacts)
+    if (i >= c.z_offset && i < c.z_offset + 2) return c.name + ".bristle[" + std::to_string(i - c.z_offset) + "]";
   return "state[" + std::to_string(i) + "]";
 }
 
@@ -217,6 +244,8 @@ std::string state_owner(const Model& m, int i) {
       return b.name;
   for (const WheelContact& c : m.wheel_contacts)
     if (i >= c.z_offset && i < c.z_offset + static_cast<int>(c.contact->bristle_state_count())) return c.name;
+  for (const PartContact& c : m.part_contacts)
+    if (i >= c.z_offset && i < c.z_offset + 2) return c.name;
   return "state[" + std::to_string(i) + "]";
 }
 

@@ -162,6 +162,7 @@ class CentralDifference final : public Integrator {
     stable_ = stable_min_ = estimator_.estimate(sys, t0, y0);
     h_ = follow_stable_step_ ? safety_ * stable_ : opt.cd_step_s;
     for (const auto& r : sys.workspace().wc_result) zone_force_ref_.resize(zone_force_ref_.size() + r.zone.size(), -1.0);
+    zone_force_ref_.resize(zone_force_ref_.size() + sys.workspace().pc_result.size(), -1.0);
     t_ = t0;
     sys_.roots(t_, y_.data(), g_old_.data());
   }
@@ -275,12 +276,15 @@ class CentralDifference final : public Integrator {
     for (const auto& r : sys_.workspace().wc_result)
       for (const auto& z : r.zone)
         if (z.normal_force > kForceGrowth * zone_force_ref_[i++] + kForceFloor_N) return true;
+    for (const auto& r : sys_.workspace().pc_result)
+      if (r.normal_force > kForceGrowth * zone_force_ref_[i++] + kForceFloor_N) return true;
     return false;
   }
   void remember_zone_forces() {
     std::size_t i = 0;
     for (const auto& r : sys_.workspace().wc_result)
       for (const auto& z : r.zone) zone_force_ref_[i++] = z.normal_force;
+    for (const auto& r : sys_.workspace().pc_result) zone_force_ref_[i++] = r.normal_force;
   }
 
   OdeSystem& sys_;

@@ -35,6 +35,8 @@ static std::vector<std::set<int>> body_neighbourhoods(const Model& m, Part part)
   for (const auto& c : m.wheel_contacts)
     if (selected(part, c.implicit))
       for (const auto& f : c.targets) couple({c.wheelset, f.body});
+  for (const auto& c : m.part_contacts)
+    if (selected(part, c.implicit)) couple({c.vehicle.body, c.track.body});
   // Prescribed bodies carry no states: drop them.
   for (auto& s : nb)
     for (auto it = s.begin(); it != s.end();)
@@ -54,6 +56,8 @@ static std::vector<std::vector<int>> owned_columns(const Model& m) {
   }
   for (const auto& c : m.wheel_contacts)
     for (size_t l = 0; l < c.contact->bristle_state_count(); ++l) cols[c.wheelset].push_back(c.z_offset + static_cast<int>(l));
+  for (const auto& c : m.part_contacts)
+    for (int l = 0; l < 2; ++l) cols[c.vehicle.body].push_back(c.z_offset + l);
   return cols;
 }
 

@@ -8,6 +8,7 @@ quakerail_add_test(contact_tests
     wheel_contact_test.cpp
     friction_test.cpp
     contact_eval_fast_path_test.cpp
+    part_contact_test.cpp
     ${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cpp
   LIBS quakerail::contact)
 

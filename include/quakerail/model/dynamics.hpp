@@ -49,6 +49,9 @@ struct Workspace {
   std::vector<contact::WheelContactWorkspace> wc_workspace;
   std::vector<contact::WheelContactResult> wc_result;
   std::vector<std::vector<contact::TargetMotion>> wc_motion;
+  // Filled by the part-contact stage, per part contact.
+  std::vector<contact::PartPairWorkspace> pc_workspace;
+  std::vector<contact::PartPairResult> pc_result;
 };
 
 /// Pose and velocity of every body at time t from the state (fills R_WB, p_W, v_W, w_B, w_W).
@@ -60,6 +63,10 @@ void apply_elements(const Model& model, const Modes& modes, Part part, Workspace
 /// Adds the wheel contact forces selected by `part` to force_W/torque_B and writes the bristle
 /// rates of those contacts into zdot (the z block of dy/dt).
 void apply_wheel_contacts(const Model& model, Part part, const double* y, double* ydot, Workspace& ws);
+
+/// Adds the part contact forces selected by `part` to force_W/torque_B and writes their bristle
+/// rates into the z block of dy/dt.
+void apply_part_contacts(const Model& model, Part part, const double* y, double* ydot, Workspace& ws);
 
 /// dy/dt for the selected part: ydot must have model.n_state() entries; every entry is written.
 void rhs(const Model& model, const Modes& modes, Part part, double t, const double* y,

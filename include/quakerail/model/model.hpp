@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "quakerail/common/math.hpp"
+#include "quakerail/contact/part_contact.hpp"
 #include "quakerail/contact/wheel_contact.hpp"
 #include "quakerail/excitation/motion_table.hpp"
 
@@ -229,6 +230,20 @@ struct WheelContact {
   int z_offset = -1;                         // filled by compile(): first bristle state in y
 };
 
+/// Contact of one vehicle part against one track part (quakerail/contact/part_contact.hpp):
+/// penalty force per sample point, one bristle friction zone (2 internal states z). The vehicle
+/// part's frame P_V is fixed in `vehicle` and the track part's frame P_T in `track`.
+struct PartContact {
+  std::string name;                          // "<vehicle part>/<track part>"
+  BodyFrame vehicle, track;
+  std::shared_ptr<const contact::VehiclePart> vehicle_part;
+  std::shared_ptr<const contact::TrackPart> track_part;
+  contact::PartLaw law;
+  contact::PartBroadPhase broad_phase;
+  bool implicit = true;
+  int z_offset = -1;                         // filled by compile(): the pair's two bristle states
+};
+
 /// Which terms go to the implicit part of an ImEx integrator (the rest is explicit).
 struct ImexSplit {
   bool kinematics_implicit = true;  // dq/dt = map(q) v
@@ -246,6 +261,7 @@ struct Model {
   std::vector<DerailmentMonitor> derailment_monitors;
   std::vector<StructureEnvelope> structure_envelopes;
   std::vector<WheelContact> wheel_contacts;
+  std::vector<PartContact> part_contacts;
   Vec3 gravity_W{0, 0, -9.80665};   // [m/s^2]
   ImexSplit split;
 

@@ -1,0 +1,131 @@
+// Part contact evaluation: the cached per-pair broad phase, point penalty forces and the pair's
+// bristle friction (part_contact.hpp).
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "quakerail/contact/part_contact.hpp"
+
+namespace quakerail::contact {
+
+namespace {
+
+// Distance of p to the box [lo, hi] (0 inside) [m].
+double box_distance(const Vec3& p, const Vec3& lo, const Vec3& hi) {
+  const Vec3 d = (lo - p).cwiseMax(p - hi).cwiseMax(0.0);
+  return d.norm();
+}
+
+// Does a strip-covered point at height z ignore this part?
+bool covered_here(const VehiclePart& v, const TrackPart& t, int i, double z) {
+  return v.strip_covered[i] && z > t.spec.strip_cover_above_m;
+}
+
+// Bound on how far any point of the part moved between poses A and B [m]: |dp| + r |R_A - R_B|_2,
+// with |dR|_2 = |dR|_F / sqrt 2 for the difference of two rotations.
+double motion_bound(const Pose& a, const Pose& b, double radius) {
+  return (a.p - b.p).norm() + radius * (a.R - b.R).norm() * 0.7071067811865476;
+}
+
+void query(const VehiclePart& v, const TrackPart& t, const PartBroadPhase& broad, const Pose& X,
+           PartPairWorkspace& ws) {
+  ++ws.queries;
+  ws.queried = true;
+  ws.X_query = X;
+  ws.candidate_count = 0;
+  double nearest_other = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < static_cast<int>(v.points.size()); ++i) {
+    const Vec3 P = X.R * v.points[i] + X.p;
+    double bound = box_distance(P, t.box_min, t.box_max);
+    if (v.strip_covered[i]) bound = std::max(bound, P.z() - t.spec.strip_cover_above_m);
+    if (bound < broad.margin_m) bound = std::max(bound, track_part_distance(t, P).distance);
+    if (bound < broad.margin_m)
+      ws.candidates[ws.candidate_count++] = i;
+    else
+      nearest_other = std::min(nearest_other, bound);
+  }
+  ws.requery_motion_m = 0.5 * nearest_other;
+}
+
+}  // namespace
+
+PartPairWorkspace make_part_workspace(const VehiclePart& part) {
+  PartPairWorkspace ws;
+  ws.candidates.assign(part.points.size(), 0);
+  return ws;
+}
+
+void evaluate_part_pair(const VehiclePart& v, const TrackPart& t, const PartLaw& law, const PartBroadPhase& broad,
+                        const TargetMotion& motion, const double* z, PartPairWorkspace& ws, PartPairResult& out) {
+  out = PartPairResult{};
+  ++ws.evaluations;
+  const Pose& X = motion.X_TW;
+  if (!ws.queried || motion_bound(ws.X_query, X, v.bound_radius) > ws.requery_motion_m) query(v, t, broad, X, ws);
+
+  Vec3 force = Vec3::Zero(), torque = Vec3::Zero(), normal_sum = Vec3::Zero(), point_sum = Vec3::Zero();
+  double N = 0.0;
+  for (int c = 0; c < ws.candidate_count; ++c) {
+    const int i = ws.candidates[c];
+    const Vec3 r = X.R * v.points[i];  // lever from the part origin, track-part axes
+    const Vec3 P = r + X.p;
+    ++ws.point_evaluations;
+    if (covered_here(v, t, i, P.z())) continue;
+    const PartDistance d = track_part_distance(t, P);
+    if (!(d.distance < 0.0)) continue;
+    const double facing = -(X.R * v.normal[i]).dot(d.normal);
+    if (!(facing > 0.0)) continue;
+    const double delta = -d.distance;
+    const Vec3 vel = motion.V_TW.v + motion.V_TW.w.cross(r);
+    const double approach = -d.normal.dot(vel);
+    const double fn = law.modulus_N_per_m3 * v.area[i] * facing * delta * std::max(0.0, 1.0 + law.hunt_crossley_s_per_m * approach);
+    const Vec3 f = fn * d.normal;
+    force += f;
+    torque += r.cross(f);
+    normal_sum += f;
+    point_sum += fn * P;
+    N += fn;
+    out.penetration = std::max(out.penetration, delta);
+    ++out.points_in_contact;
+  }
+
+  // Friction of the pair: one bristle zone at the force-weighted point.
+  Vec2 vt = Vec2::Zero();
+  Vec3 t1 = Vec3::UnitX(), t2 = Vec3::UnitY();
+  if (N > 0.0) {
+    out.point = point_sum / N;
+    out.normal = normal_sum.norm() > 0.0 ? Vec3(normal_sum.normalized()) : Vec3::UnitZ();
+    const Vec3 axis = t.spec.axis == ExtrusionAxis::X ? Vec3::UnitX() : Vec3::UnitZ();
+    t1 = axis - axis.dot(out.normal) * out.normal;
+    if (t1.norm() < 0.3) {
+      const Vec3 other = t.spec.axis == ExtrusionAxis::X ? Vec3::UnitY() : Vec3::UnitX();
+      t1 = other - other.dot(out.normal) * out.normal;
+    }
+    t1.normalize();
+    t2 = out.normal.cross(t1);
+    const Vec3 r = out.point - X.p;
+    const Vec3 slip = motion.V_TW.v + motion.V_TW.w.cross(r);
+    vt = Vec2(t1.dot(slip), t2.dot(slip));
+  }
+  const BristleResult br = bristle_friction(law.friction, N, vt, Vec2(z[0], z[1]));
+  out.bristle_rate = br.rate;
+  if (N > 0.0) {
+    out.friction_force = br.force.x() * t1 + br.force.y() * t2;
+    force += out.friction_force;
+    torque += (out.point - X.p).cross(out.friction_force);
+  }
+  out.normal_force = N;
+  out.wrench.force = force;
+  out.wrench.torque = torque;
+}
+
+double part_clearance(const VehiclePart& v, const TrackPart& t, const Pose& X) {
+  double best = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < static_cast<int>(v.points.size()); ++i) {
+    const Vec3 P = X.R * v.points[i] + X.p;
+    if (covered_here(v, t, i, P.z())) continue;
+    best = std::min(best, track_part_distance(t, P).distance);
+  }
+  return best;
+}
+
+}  // namespace quakerail::contact

@@ -1,0 +1,41 @@
+// Part-contact stage: pose and twist of each vehicle part in its track part's frame, the contact
+// module's forces, and their application to both bodies (equal and opposite, same points).
+#include "quakerail/model/dynamics.hpp"
+
+namespace quakerail::model {
+
+void apply_part_contacts(const Model& m, Part part, const double* y, double* ydot, Workspace& ws) {
+  for (size_t k = 0; k < m.part_contacts.size(); ++k) {
+    const PartContact& c = m.part_contacts[k];
+    if (!(part == Part::All || (part == Part::Implicit) == c.implicit)) continue;
+    const int bv = c.vehicle.body, bt = c.track.body;
+    // Frames P_V and P_T in world.
+    const Mat3 R_V = ws.R_WB[bv] * c.vehicle.R_B;
+    const Vec3 p_V = ws.p_W[bv] + ws.R_WB[bv] * c.vehicle.p_B;
+    const Mat3 R_T = ws.R_WB[bt] * c.track.R_B;
+    const Vec3 p_T = ws.p_W[bt] + ws.R_WB[bt] * c.track.p_B;
+    const Vec3 v_V = ws.v_W[bv] + ws.w_W[bv].cross(p_V - ws.p_W[bv]);
+    const Vec3& w_T = ws.w_W[bt];
+    contact::TargetMotion motion;
+    motion.X_TW.R = R_T.transpose() * R_V;
+    motion.X_TW.p = R_T.transpose() * (p_V - p_T);
+    motion.V_TW.w = R_T.transpose() * (ws.w_W[bv] - w_T);
+    motion.V_TW.v = R_T.transpose() * (v_V - ws.v_W[bt] - w_T.cross(p_V - ws.p_W[bt]));
+
+    contact::PartPairResult& res = ws.pc_result[k];
+    contact::evaluate_part_pair(*c.vehicle_part, *c.track_part, c.law, c.broad_phase, motion, y + c.z_offset,
+                                ws.pc_workspace[k], res);
+    ydot[c.z_offset] = res.bristle_rate.x();
+    ydot[c.z_offset + 1] = res.bristle_rate.y();
+    if (res.points_in_contact == 0) continue;
+    // The wrench acts on the vehicle body at P_V's origin, the opposite on the track body there.
+    const Vec3 F = R_T * res.wrench.force;
+    const Vec3 tau = R_T * res.wrench.torque;
+    ws.force_W[bv] += F;
+    ws.torque_B[bv] += ws.R_WB[bv].transpose() * (tau + (p_V - ws.p_W[bv]).cross(F));
+    ws.force_W[bt] -= F;
+    ws.torque_B[bt] -= ws.R_WB[bt].transpose() * (tau + (p_V - ws.p_W[bt]).cross(F));
+  }
+}
+
+}  // namespace quakerail::model
