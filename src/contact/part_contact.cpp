@@ -77,7 +77,7 @@ void evaluate_part_pair(const VehiclePart& v, const TrackPart& t, const PartLaw&
     const double delta = -d.distance;
     const Vec3 vel = motion.V_TW.v + motion.V_TW.w.cross(r);
     const double approach = -d.normal.dot(vel);
-    const double fn = law.modulus_N_per_m3 * v.area[i] * facing * delta * std::max(0.0, 1.0 + law.hunt_crossley_s_per_m * approach);
+    const double fn = part_point_force(law, v.area[i] * facing, delta, approach);
     const Vec3 f = fn * d.normal;
     force += f;
     torque += r.cross(f);

@@ -118,7 +118,7 @@ TEST(PartPair, PointLawAndBroadPhase) {
   const VehiclePart box = box_part("box", "steel", Vec3::Zero(), Vec3(0.5, 0.5, 0.5), 0.25);
   PartLaw law;
   law.modulus_N_per_m3 = 1e9;
-  law.hunt_crossley_s_per_m = 0.0;
+  law.damping_time_s = 0.0;
   PartBroadPhase broad;
   PartPairWorkspace ws = make_part_workspace(box);
   PartPairResult res;

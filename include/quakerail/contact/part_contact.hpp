@@ -9,8 +9,10 @@
 //    wheel, triangle mesh), fixed in a vehicle body, each carrying its tributary area. Frame P_V.
 // One PartPair is one vehicle part against one track part. Per point: signed distance to the prism
 // (exact, double precision: the maximum of the cross-section's and the end planes' signed
-// distances), penalty force k A delta max(0, 1 + c_hc d(delta)/dt) along the normal of the
-// nearest face (k: modulus per unit area [N/m^3]). Per pair: one bristle friction zone (the
+// distances), penalty force k A' max(0, delta + tau s(delta) d(delta)/dt) along the normal of the
+// nearest face (k: modulus per unit area [N/m^3]; A': the point's area projected on that face;
+// tau: damping time [s], the Kelvin-Voigt damping k tau per unit area, ramped in by
+// s = min(1, delta / delta_ramp) so the force is continuous at first touch and never pulls). Per pair: one bristle friction zone (the
 // project's 2-D bristle law, contact_law.hpp: a true stick state, two internal states) acting at
 // the force-weighted contact point, in the tangent basis built from the force-weighted normal and
 // the prism's extrusion axis.
@@ -22,6 +24,7 @@
 // motion bound (translation + rotation x radius) exceeds half that bound.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <memory>
@@ -118,10 +121,18 @@ VehiclePart mesh_part(const std::string& name, const std::string& material, cons
 
 /// Normal and friction law of a material pair.
 struct PartLaw {
-  double modulus_N_per_m3 = 1e10;  ///< pressure per unit penetration [N/m^3]
-  double hunt_crossley_s_per_m = 2.0;  ///< c_hc [s/m]
+  double modulus_N_per_m3 = 5e9;   ///< pressure per unit penetration [N/m^3]
+  double damping_time_s = 1e-3;    ///< tau: damping per unit area = modulus * tau [s]
+  double damping_ramp_m = 1e-4;    ///< delta_ramp: the damping ramps in over this depth [m]
   FrictionLaw friction;
 };
+
+/// Normal force of one point of area A' (projected) at penetration delta >= 0 approaching at
+/// `approach` [m/s] (positive into the part) [N].
+inline double part_point_force(const PartLaw& law, double area, double delta, double approach) {
+  const double ramp = law.damping_ramp_m > 0 ? std::min(1.0, delta / law.damping_ramp_m) : 1.0;
+  return law.modulus_N_per_m3 * area * std::max(0.0, delta + law.damping_time_s * ramp * approach);
+}
 
 /// Broad-phase settings of part pairs.
 struct PartBroadPhase {
