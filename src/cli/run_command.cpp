@@ -120,6 +120,7 @@ void run_case(const RunArgs& a) {
   }
   writer.flush();
   auto summary = io::run_summary(c, r, solve::scheme_name(c.solver.scheme), c.start_from_equilibrium ? &eq : nullptr);
+  if (!c.model.part_contacts.empty()) summary["part_contacts"] = writer.part_contact_summary();
   summary["provenance"] = provenance;
   io::write_json(a.out_dir + "/summary.json", summary);
 

@@ -7,6 +7,7 @@
 #include <map>
 
 #include "quakerail/railway/contact_setup.hpp"
+#include "quakerail/railway/part_setup.hpp"
 #include "quakerail/railway/input.hpp"
 #include "quakerail/railway/train.hpp"
 
@@ -223,6 +224,30 @@ bool build_railway(const View& root, const std::string& case_dir, Case& c, Check
   cp.lateral_limit_m = 1e-3 * dv.number("lateral_limit_mm");
   cp.drop_limit_m = 1e-3 * dv.number("drop_limit_mm");
   c.run.stop_at_derailment = dv.boolean("stop_at_first");
+  const View vv = root.map("viaduct");
+  railway::ViaductParameters vp;
+  vp.enabled = vv.boolean("enabled");
+  vp.slab_width_m = vv.number("slab_width_m");
+  vp.slab_thickness_m = vv.number("slab_thickness_m");
+  vp.mortar_thickness_m = vv.number("mortar_thickness_m");
+  vp.roadbed_width_m = vv.number("roadbed_width_m");
+  vp.roadbed_thickness_m = vv.number("roadbed_thickness_m");
+  vp.parapet_inner_y_m = vv.number("parapet_inner_y_m");
+  vp.parapet_height_m = vv.number("parapet_height_m");
+  vp.adjacent_track_y_m = vv.number("adjacent_track_y_m");
+  vp.far_parapet_inner_y_m = vv.number("far_parapet_inner_y_m");
+  vp.steel_steel_mu = vv.number("steel_steel_mu");
+  vp.steel_concrete_mu = vv.number("steel_concrete_mu");
+  vp.steel_steel_modulus_N_per_m3 = vv.number("steel_steel_modulus_N_per_m3");
+  vp.steel_concrete_modulus_N_per_m3 = vv.number("steel_concrete_modulus_N_per_m3");
+  vp.damping_time_s = vv.number("damping_time_s");
+  if (vp.enabled && vp.roadbed_width_m < vp.slab_width_m)
+    chk.add(vv.issue("roadbed_width_m", "the roadbed (" + std::to_string(vp.roadbed_width_m) +
+                                            " m) must be at least as wide as the slab (viaduct.slab_width_m = " +
+                                            std::to_string(vp.slab_width_m) + " m)"));
+  if (vp.enabled && vp.parapet_inner_y_m > track.structure_left_edge_y_m + 1e-9)
+    chk.add(vv.issue("parapet_inner_y_m", "the parapet must stand within the modelled structure (track.structure_left_edge_y_m = " +
+                                              std::to_string(track.structure_left_edge_y_m) + " m)"));
   if (!chk.issues.empty()) return true;
   std::shared_ptr<const railway::ContactSetup> setup;
   try {
@@ -243,6 +268,16 @@ bool build_railway(const View& root, const std::string& case_dir, Case& c, Check
     if (tv.has("gauge_m") || !cv.has("flange_back_mm")) chk.add(tv.issue("gauge_m", why));
     if (cv.has("flange_back_mm")) chk.add(cv.issue("flange_back_mm", why));
     return true;
+  }
+
+  std::shared_ptr<const railway::PartSetup> parts;
+  if (vp.enabled) {
+    try {
+      parts = railway::build_part_setup(vp, railway::VehiclePartDimensions{}, *setup, track, vehicle);
+    } catch (const std::invalid_argument& e) {
+      chk.add(root.issue("viaduct", std::string("the cross-section could not be built: ") + e.what()));
+      return true;
+    }
   }
 
   // Cars from the front (car 1 at X = 0) backwards.
@@ -273,6 +308,7 @@ bool build_railway(const View& root, const std::string& case_dir, Case& c, Check
     // Wheelsets start where they touch the rails (rigid contact), just loaded.
     for (int w : cars.back().wheelsets) m.bodies[w].position0_W.z() = setup->touch_height_m - 0.05e-3;
     railway::attach_wheel_contacts(m, cars.back(), *setup, cp, prefix);
+    if (parts) railway::attach_part_contacts(m, cars.back(), *parts, *setup, track, prefix);
     railway::add_visual_meshes(m, cars.back(), *setup, track, std::min(ip.car_spacing_m, vehicle.geometry.car_length_m + 1.0));
   }
   for (int i = 1; i < n_cars; ++i)

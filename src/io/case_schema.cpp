@@ -155,7 +155,28 @@ const Schema kContactSchema{
         number("flange_back_mm", "mm").min(1000).max(1600).def("1360").doc("back-to-back distance of the wheels (pub: 1360 mm)"),
         number("strip_width_mm", "mm").min(0.5).max(10).def("2").doc("width of the wheel-profile strips"),
         number("friction_coefficient").min(0).max(2).def("0.3").doc("Coulomb coefficient wheel/rail and wheel/slab (seed paper: 0.3)"),
-        number("slab_half_width_m", "m").min_exclusive(0).def("1.5").doc("slab-top extent either side of the centreline"),
+        number("slab_half_width_m", "m").min_exclusive(0).def("1.17").doc("slab-top extent either side of the centreline for the wheel strips (the slab part of `viaduct` has the same width by default: 2.34 m / 2)"),
+    }};
+
+const Schema kViaductSchema{
+    "viaduct",
+    "The post-derailment world (docs/contact.md, \"Part contact\"): the double-track slab-track viaduct cross-section under each car (slab, CA mortar, roadbed, deck, parapets, the adjacent track), the rails' whole cross-section, and the vehicle parts that can touch them (full wheels, axle boxes, gear cases, bogie frames, carbody). Heights from the slab top, lateral positions from the track centreline; numbers labelled in docs/reference_data.md.",
+    {
+        boolean("enabled").def("true").doc("part contact on (false: only the wheel strips touch anything)"),
+        number("slab_width_m", "m").min(0.5).max(5).def("2.34").doc("track slab width [pub (recalled): 2340 mm]"),
+        number("slab_thickness_m", "m").min(0.05).max(1).def("0.16").doc("track slab thickness [pub (recalled): 160 mm]"),
+        number("mortar_thickness_m", "m").min(0.005).max(0.5).def("0.05").doc("CA mortar layer [pub (typical): 50 mm]"),
+        number("roadbed_width_m", "m").min(0.5).max(6).def("2.54").doc("concrete roadbed width [assumed]"),
+        number("roadbed_thickness_m", "m").min(0.05).max(2).def("0.30").doc("concrete roadbed thickness [assumed]"),
+        number("parapet_inner_y_m", "m").min(1.8).max(10).def("3.0").doc("inner face of the parapet on the +Y side [assumed]"),
+        number("parapet_height_m", "m").min(0).max(6).def("2.0").doc("parapet / sound barrier height above rail top [assumed]"),
+        number("adjacent_track_y_m", "m").min(-10).max(-3).def("-4.3").doc("centre of the adjacent track [pub: 4.3 m track centre distance]"),
+        number("far_parapet_inner_y_m", "m").min(-20).max(-4).def("-7.3").doc("inner face of the far parapet [assumed]"),
+        number("steel_steel_mu").min(0).max(2).def("0.3").doc("Coulomb coefficient of vehicle parts on rails [pub: seed paper 0.3]"),
+        number("steel_concrete_mu").min(0).max(2).def("0.5").doc("Coulomb coefficient of vehicle parts on concrete [assumed: 0.4-0.6]"),
+        number("steel_steel_modulus_N_per_m3", "N/m^3").min_exclusive(0).def("1e11").doc("contact pressure per unit penetration, parts on rails [assumed]"),
+        number("steel_concrete_modulus_N_per_m3", "N/m^3").min_exclusive(0).def("5e9").doc("contact pressure per unit penetration, parts on concrete [assumed]"),
+        number("damping_time_s", "s").min(0).max(0.1).def("1e-3").doc("Kelvin-Voigt damping time of the part contacts [assumed]"),
     }};
 
 const Schema kDerailmentSchema{
@@ -222,6 +243,7 @@ const Schema kCaseSchema{
         map("excitation", &railway::excitation_schema()).doc("railway level: motion of the excited track sections"),
         map("contact", &kContactSchema).doc("railway level: wheel/rail and wheel/slab contact"),
         map("derailment", &kDerailmentSchema).doc("railway level: derailment criteria"),
+        map("viaduct", &kViaductSchema).doc("railway level: viaduct cross-section and part contact after derailment"),
         map("train", &kTrainSchema).doc("railway level: number of cars and inter-car members"),
         map_list("bodies", &kBodySchema).doc("rigid bodies (generic level; added to the railway level's)"),
         map_list("spring_dampers", &kSpringDamperSchema).doc("linear spring-dampers"),

@@ -1,6 +1,7 @@
 // timeseries.csv and summary.json.
 #include "quakerail/io/run_output.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <iterator>
 #include <stdexcept>
@@ -91,6 +92,31 @@ TimeseriesWriter::TimeseriesWriter(const model::Model& m, const std::string& pat
   out_ << "t_s";
   for (const auto& c : channels_) out_ << ',' << c.name;
   out_ << '\n';
+  if (!m.part_contacts.empty()) {
+    const std::string dir = path.substr(0, path.find_last_of('/') + 1);
+    parts_out_.open(dir + "part_contacts.csv");
+    if (!parts_out_) throw std::runtime_error("cannot write " + dir + "part_contacts.csv");
+    parts_out_ << "t_s,pair,normal_N,friction_N,points,penetration_mm,x_m,y_m,z_m\n";
+    pc_first_s_.assign(m.part_contacts.size(), -1.0);
+    pc_last_s_.assign(m.part_contacts.size(), -1.0);
+    pc_peak_N_.assign(m.part_contacts.size(), 0.0);
+  }
+}
+
+nlohmann::json TimeseriesWriter::part_contact_summary() const {
+  std::vector<size_t> order;
+  for (size_t k = 0; k < pc_first_s_.size(); ++k)
+    if (pc_first_s_[k] >= 0) order.push_back(k);
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return pc_first_s_[a] < pc_first_s_[b]; });
+  nlohmann::json out = nlohmann::json::array();
+  for (size_t k : order) {
+    const std::string& name = model_.part_contacts[k].name;
+    const size_t slash = name.find('/');
+    out.push_back({{"vehicle_part", name.substr(0, slash)}, {"track_part", name.substr(slash + 1)},
+                   {"first_contact_s", pc_first_s_[k]}, {"last_contact_s", pc_last_s_[k]},
+                   {"max_normal_force_N", pc_peak_N_[k]}});
+  }
+  return out;
 }
 
 void TimeseriesWriter::sample(double t, const double* y, const model::Modes& modes) {
@@ -128,7 +154,20 @@ void TimeseriesWriter::sample(double t, const double* y, const model::Modes& mod
   }
   line_ += '\n';
   out_ << line_;
-  if (++rows_ % 200 == 0) out_.flush();
+  for (size_t k = 0; k < ws_.pc_result.size(); ++k) {
+    const contact::PartPairResult& r = ws_.pc_result[k];
+    if (r.points_in_contact == 0) continue;
+    if (pc_first_s_[k] < 0) pc_first_s_[k] = t;
+    pc_last_s_[k] = t;
+    pc_peak_N_[k] = std::max(pc_peak_N_[k], r.normal_force);
+    parts_out_ << fmt::format("{:.10g},{},{:.6g},{:.6g},{},{:.4g},{:.6g},{:.6g},{:.6g}\n", t, model_.part_contacts[k].name,
+                              r.normal_force, r.friction_force.norm(), r.points_in_contact, 1e3 * r.penetration,
+                              r.point.x(), r.point.y(), r.point.z());
+  }
+  if (++rows_ % 200 == 0) {
+    out_.flush();
+    parts_out_.flush();
+  }
 }
 
 nlohmann::json solver_stats_json(const solve::SolverStats& s) {

@@ -14,15 +14,22 @@ void apply_part_contacts(const Model& m, Part part, const double* y, double* ydo
     const Vec3 p_V = ws.p_W[bv] + ws.R_WB[bv] * c.vehicle.p_B;
     const Mat3 R_T = ws.R_WB[bt] * c.track.R_B;
     const Vec3 p_T = ws.p_W[bt] + ws.R_WB[bt] * c.track.p_B;
+    contact::PartPairResult& res = ws.pc_result[k];
+    contact::Pose X{R_T.transpose() * R_V, R_T.transpose() * (p_V - p_T)};
+    if (contact::part_pair_idle(*c.vehicle_part, ws.pc_workspace[k], X)) {
+      res = contact::PartPairResult{};
+      const double beta = c.law.friction.relaxation_rate;
+      ydot[c.z_offset] = -beta * y[c.z_offset];
+      ydot[c.z_offset + 1] = -beta * y[c.z_offset + 1];
+      continue;
+    }
     const Vec3 v_V = ws.v_W[bv] + ws.w_W[bv].cross(p_V - ws.p_W[bv]);
     const Vec3& w_T = ws.w_W[bt];
     contact::TargetMotion motion;
-    motion.X_TW.R = R_T.transpose() * R_V;
-    motion.X_TW.p = R_T.transpose() * (p_V - p_T);
+    motion.X_TW = X;
     motion.V_TW.w = R_T.transpose() * (ws.w_W[bv] - w_T);
     motion.V_TW.v = R_T.transpose() * (v_V - ws.v_W[bt] - w_T.cross(p_V - ws.p_W[bt]));
 
-    contact::PartPairResult& res = ws.pc_result[k];
     contact::evaluate_part_pair(*c.vehicle_part, *c.track_part, c.law, c.broad_phase, motion, y + c.z_offset,
                                 ws.pc_workspace[k], res);
     ydot[c.z_offset] = res.bristle_rate.x();

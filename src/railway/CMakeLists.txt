@@ -5,6 +5,7 @@ add_library(quakerail_railway STATIC
   input_schema.cpp
   input_reader.cpp
   contact_setup.cpp
+  part_setup.cpp
   train_builder.cpp)
 add_library(quakerail::railway ALIAS quakerail_railway)
 target_link_libraries(quakerail_railway

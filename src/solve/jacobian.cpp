@@ -56,13 +56,11 @@ static std::vector<std::vector<int>> owned_columns(const Model& m) {
   }
   for (const auto& c : m.wheel_contacts)
     for (size_t l = 0; l < c.contact->bristle_state_count(); ++l) cols[c.wheelset].push_back(c.z_offset + static_cast<int>(l));
-  for (const auto& c : m.part_contacts)
-    for (int l = 0; l < 2; ++l) cols[c.vehicle.body].push_back(c.z_offset + l);
   return cols;
 }
 
 ColouredJacobian::ColouredJacobian(const Model& m, Part part, bool reduce_wheels, bool internal_columns)
-    : part_(part) {
+    : part_(part), internal_columns_(internal_columns) {
   const int n = m.n_state();
   const auto nb = body_neighbourhoods(m, part);
   const bool kinematics = selected(part, m.split.kinematics_implicit);
@@ -82,6 +80,28 @@ ColouredJacobian::ColouredJacobian(const Model& m, Part part, bool reduce_wheels
       for (int j : nb[i])
         row_cols[owned[i][l]].insert(owned[j].begin(), owned[j].end());
   }
+  // Part contacts own their two bristle states (not a body: a vehicle body has dozens of pairs):
+  // their rows depend on both bodies' states and their own, the bodies' v rows on them.
+  for (size_t k = 0; k < m.part_contacts.size(); ++k) {
+    const auto& c = m.part_contacts[k];
+    if (!selected(part, c.implicit)) continue;
+    PairColumns pc;
+    pc.index = static_cast<int>(k);
+    pc.z = c.z_offset;
+    for (int body : {c.vehicle.body, c.track.body}) {
+      const Body& b = m.bodies[body];
+      if (b.q_offset < 0) continue;
+      pc.bodies.push_back(body);
+      for (int l = 0; l < 2; ++l) row_cols[c.z_offset + l].insert(owned[body].begin(), owned[body].begin() + 2 * b.ndof);
+      for (int d = 0; d < b.ndof; ++d)
+        for (int l = 0; l < 2; ++l) row_cols[b.v_offset + d].insert(c.z_offset + l);
+    }
+    for (int l = 0; l < 2; ++l)
+      for (int j = 0; j < 2; ++j) row_cols[c.z_offset + l].insert(c.z_offset + j);
+    pairs_.push_back(pc);
+  }
+  relaxation_rate_.clear();
+  for (const auto& c : m.part_contacts) relaxation_rate_.push_back(c.law.friction.relaxation_rate);
   pattern_.n = n;
   pattern_.row_ptr.assign(n + 1, 0);
   for (int r = 0; r < n; ++r) {
@@ -254,6 +274,55 @@ bool ColouredJacobian::evaluate(OdeSystem& sys, double t, const double* y, const
       y_work_[j] = y[j];
     }
   }
+  return evaluate_part_pairs(sys, t, y, f0, values) && finite;
+}
+
+bool ColouredJacobian::evaluate_part_pairs(OdeSystem& sys, double t, const double* y, const double* f0,
+                                           double* values) {
+  if (pairs_.empty() || !internal_columns_) return true;
+  // Which pairs touch at y: inactive ones have the closed-form column of a relaxing bristle
+  // (dz/dt = -beta z, no force); active ones are differenced, pairs without a common body together.
+  bool finite = sys.rhs(part_, t, y, f_work_.data());
+  const auto& results = sys.workspace().pc_result;
+  active_groups_.clear();
+  std::vector<int>* group = nullptr;
+  for (size_t p = 0; p < pairs_.size(); ++p) {
+    const PairColumns& pc = pairs_[p];
+    if (results[pc.index].points_in_contact > 0) {
+      group = nullptr;
+      for (auto& g : active_groups_) {
+        bool shares = false;
+        for (int q : g)
+          for (int a : pairs_[q].bodies)
+            for (int b : pc.bodies) shares = shares || a == b;
+        if (!shares) {
+          group = &g;
+          break;
+        }
+      }
+      if (!group) group = &active_groups_.emplace_back();
+      group->push_back(static_cast<int>(p));
+      continue;
+    }
+    for (int l = 0; l < 2; ++l)
+      for (long e : column_entries_[pc.z + l])
+        values[e] = entry_row_[e] == pc.z + l ? -relaxation_rate_[pc.index] : 0.0;
+  }
+  const double sqrt_eps = std::sqrt(std::numeric_limits<double>::epsilon());
+  for (const auto& g : active_groups_)
+    for (int l = 0; l < 2; ++l) {
+      for (int p : g) {
+        const int j = pairs_[p].z + l;
+        y_work_[j] = y[j] + sqrt_eps * std::max(std::abs(y[j]), 1e-6);
+      }
+      finite = sys.rhs(part_, t, y_work_.data(), f_work_.data()) && finite;
+      for (int p : g) {
+        const int j = pairs_[p].z + l;
+        const double h = y_work_[j] - y[j];
+        for (long e : column_entries_[j]) values[e] = (f_work_[entry_row_[e]] - f0[entry_row_[e]]) / h;
+        y_work_[j] = y[j];
+      }
+    }
   return finite;
 }
 

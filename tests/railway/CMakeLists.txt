@@ -17,3 +17,8 @@ endforeach()
 
 # The derailment criteria at rail level (issue 14): rigid-body geometry of a rolled wheelset.
 quakerail_add_test(test_derailment_criteria SOURCES test_derailment_criteria.cpp LIBS quakerail_io quakerail_railway quakerail_solve)
+
+# Part contact on the real cross-section (issue 15): a derailed wheel against the rail's side, the
+# flagship car on the structure after it derails.
+quakerail_add_test(test_part_contact_railway SOURCES test_part_contact_railway.cpp LIBS quakerail_io quakerail_railway quakerail_solve)
+target_include_directories(test_part_contact_railway PRIVATE ${PROJECT_SOURCE_DIR}/tests/solve)

@@ -93,7 +93,9 @@ TEST(DerailmentCriteria, WheelRolledAboutItsContactPointShowsNoLateralDisplaceme
 // the modelled structure; the run ends there with left_structure, status ok, instead of the car
 // falling through empty space. Until then every vehicle body's CG stays above the deck top.
 TEST(DerailmentCriteria, OverturnedCarEndsTheRunWhenItLeavesTheStructure) {
-  const io::Case c = io::load_case(base_case(), {});
+  // Without the viaduct's parts (with them, the car comes to rest on the structure:
+  // tests/railway/test_part_contact_railway.cpp) the overturned car falls past the deck top.
+  const io::Case c = io::load_case(base_case(), {"viaduct.enabled=false"});
   const model::Model& m = c.model;
   ASSERT_EQ(m.structure_envelopes.size(), 1u);
   const model::StructureEnvelope& env = m.structure_envelopes.front();

@@ -267,7 +267,9 @@ TEST(SingleCar, VerticalExcitationGivesNoRollNoLateralMotion) {
   // and 5.0e-11 rad at rtol 1e-6, against 4.7e-12 / 1.3e-11 rad for the CRH6-type car; the
   // left-right wheel-load difference stays at 0.2 N for both. Open question for the default
   // car (reported with issue 14), not a symmetry defect of the code, which this test is for.
-  const CarRun v = run_car(base_case(), {"vehicle.file=data/vehicles/crh6_type.yaml", "excitation.sine.axis=z",
+  // The viaduct is left out: its cross-section (parapet on one side, the adjacent track on the
+  // other) and the one-sided gear cases make the model itself asymmetric, though nothing touches.
+  const CarRun v = run_car(base_case(), {"viaduct.enabled=false", "vehicle.file=data/vehicles/crh6_type.yaml", "excitation.sine.axis=z",
                                          "excitation.sine.frequency_hz=2", "excitation.sine.amplitude_mm=5",
                                          "excitation.sine.cycles=3", "time.end_s=1.5", "time.output_dt_s=0.01"});
   ASSERT_FALSE(v.s.empty());

@@ -162,6 +162,15 @@ struct PartPairResult {
   int points_in_contact = 0;
 };
 
+/// True when the pair can be skipped at pose X (P_V in P_T): no candidate point at the last query
+/// and the part has not moved far enough since to need another. Its bristles then only relax:
+/// dz/dt = -relaxation_rate z, no force (what evaluate_part_pair would return).
+inline bool part_pair_idle(const VehiclePart& v, const PartPairWorkspace& ws, const Pose& X) {
+  return ws.queried && ws.candidate_count == 0 &&
+         (ws.X_query.p - X.p).norm() + v.bound_radius * (ws.X_query.R - X.R).norm() * 0.7071067811865476 <=
+             ws.requery_motion_m;
+}
+
 /// Evaluates one pair. `motion` = pose and twist of P_V in P_T (relative_motion); z = the pair's
 /// two bristle states. Allocation-free.
 void evaluate_part_pair(const VehiclePart& vehicle, const TrackPart& track, const PartLaw& law,

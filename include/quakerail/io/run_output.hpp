@@ -25,10 +25,16 @@ struct Channel {
 /// The default channels of a model: every body's pose, every element's force and stroke.
 std::vector<Channel> default_channels(const model::Model& m);
 
-/// Streams samples to CSV (flushed every few rows, so a failed or killed run keeps them).
+/// Streams samples to CSV (flushed every few rows, so a failed or killed run keeps them). With part
+/// contacts, also part_contacts.csv beside it: one row per sample and pair in contact (long format,
+/// so only pairs that ever touch appear): t_s, pair, normal_N, friction_N, points, penetration_mm,
+/// and the force-weighted contact point in the track part's frame x_m, y_m, z_m.
 class TimeseriesWriter : public solve::Observer {
  public:
   TimeseriesWriter(const model::Model& m, const std::string& path);
+  /// Pairs that touched at a sample: first and last time, largest normal force, in order of first
+  /// contact (summary.json "part_contacts").
+  nlohmann::json part_contact_summary() const;
   void sample(double t, const double* y, const model::Modes& modes) override;
   void event(const model::EventRecord& ev) override { events_.push_back(ev); }
   void flush() { out_.flush(); }
@@ -43,6 +49,8 @@ class TimeseriesWriter : public solve::Observer {
   std::string line_;  // one formatted row, reused (no allocation per sample)
   std::vector<model::EventRecord> events_;
   long rows_ = 0;
+  std::ofstream parts_out_;
+  std::vector<double> pc_first_s_, pc_last_s_, pc_peak_N_;
 };
 
 /// The solver statistics of a run as JSON (steps, failures, evaluations, Jacobians, roots...).

@@ -42,7 +42,9 @@ class ColouredJacobian {
 
  private:
   void build_reduced(const model::Model& model, bool reduce_wheels);
+  bool evaluate_part_pairs(OdeSystem& sys, double t, const double* y, const double* f0, double* values);
   model::Part part_;
+  bool internal_columns_ = true;
   SparsePattern pattern_;
   std::vector<std::vector<int>> colour_columns_;   // columns perturbed together
   std::vector<std::vector<long>> column_entries_;  // CSR positions of each column's entries
@@ -62,6 +64,16 @@ class ColouredJacobian {
   std::vector<int> group_reduced_;       // per group: index into reduced_, -1 = full model
   std::vector<char> base_done_;          // per reduced model: f_base filled for this evaluation
   long wheel_evaluations_ = 0, wheel_evaluations_full_ = 0;
+  // Part contacts of the part: their bristle columns are grouped at each evaluation, only the
+  // pairs in contact differenced (the others have a closed-form column).
+  struct PairColumns {
+    int index = 0;            // into Model::part_contacts
+    int z = 0;                // first bristle state
+    std::vector<int> bodies;  // dynamic bodies of the pair
+  };
+  std::vector<PairColumns> pairs_;
+  std::vector<double> relaxation_rate_;         // per part contact [1/s]
+  std::vector<std::vector<int>> active_groups_;  // scratch
 };
 
 }  // namespace quakerail::solve
