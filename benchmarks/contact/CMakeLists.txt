@@ -4,3 +4,5 @@
 add_executable(bench_contact bench_contact.cpp)
 target_link_libraries(bench_contact PRIVATE quakerail::contact embree benchmark::benchmark quakerail_warnings)
 target_compile_definitions(bench_contact PRIVATE QUAKERAIL_SHARED_DIR="${QUAKERAIL_SHARED_DIR}")
+add_executable(bench_part_contact bench_part_contact.cpp)
+target_link_libraries(bench_part_contact PRIVATE quakerail::contact benchmark::benchmark quakerail_warnings)

@@ -27,6 +27,9 @@ double motion_bound(const Pose& a, const Pose& b, double radius) {
   return (a.p - b.p).norm() + radius * (a.R - b.R).norm() * 0.7071067811865476;
 }
 
+void query_points(const VehiclePart& v, const TrackPart& t, const PartBroadPhase& broad, const Pose& X, int first,
+                  int last, PartPairWorkspace& ws, double& nearest_other);
+
 void query(const VehiclePart& v, const TrackPart& t, const PartBroadPhase& broad, const Pose& X,
            PartPairWorkspace& ws) {
   ++ws.queries;
@@ -34,7 +37,25 @@ void query(const VehiclePart& v, const TrackPart& t, const PartBroadPhase& broad
   ws.X_query = X;
   ws.candidate_count = 0;
   double nearest_other = std::numeric_limits<double>::infinity();
-  for (int i = 0; i < static_cast<int>(v.points.size()); ++i) {
+  const int n = static_cast<int>(v.points.size());
+  for (int k = 0, first = 0; first < n; ++k, first += VehiclePart::kClusterSize) {
+    // A whole run of points farther than the margin: its sphere's bound stands for all of them.
+    const Vec3 C = X.R * v.cluster_centre[k] + X.p;
+    double run_bound = box_distance(C, t.box_min, t.box_max) - v.cluster_radius[k];
+    if (v.cluster_covered[k]) run_bound = std::max(run_bound, C.z() - v.cluster_radius[k] - t.spec.strip_cover_above_m);
+    if (run_bound >= broad.margin_m) {
+      nearest_other = std::min(nearest_other, run_bound);
+      continue;
+    }
+    query_points(v, t, broad, X, first, std::min(n, first + VehiclePart::kClusterSize), ws, nearest_other);
+  }
+  ws.requery_motion_m = 0.5 * nearest_other;
+}
+
+// The points [first, last) of a run one by one.
+void query_points(const VehiclePart& v, const TrackPart& t, const PartBroadPhase& broad, const Pose& X, int first,
+                  int last, PartPairWorkspace& ws, double& nearest_other) {
+  for (int i = first; i < last; ++i) {
     const Vec3 P = X.R * v.points[i] + X.p;
     double bound = box_distance(P, t.box_min, t.box_max);
     if (v.strip_covered[i]) bound = std::max(bound, P.z() - t.spec.strip_cover_above_m);
@@ -44,7 +65,6 @@ void query(const VehiclePart& v, const TrackPart& t, const PartBroadPhase& broad
     else
       nearest_other = std::min(nearest_other, bound);
   }
-  ws.requery_motion_m = 0.5 * nearest_other;
 }
 
 }  // namespace

@@ -31,6 +31,31 @@ std::string vertex_text(const Vec2& v) { return "(" + std::to_string(v.x()) + ",
 
 }  // namespace
 
+void finish_vehicle_part(VehiclePart& part) {
+  part.bound_radius = 0.0;
+  for (const Vec3& p : part.points) part.bound_radius = std::max(part.bound_radius, p.norm());
+  part.cluster_centre.clear();
+  part.cluster_radius.clear();
+  part.cluster_covered.clear();
+  const int n = static_cast<int>(part.points.size());
+  for (int first = 0; first < n; first += VehiclePart::kClusterSize) {
+    const int last = std::min(n, first + VehiclePart::kClusterSize);
+    Vec3 lo = part.points[first], hi = lo;
+    bool covered = true;
+    for (int i = first; i < last; ++i) {
+      lo = lo.cwiseMin(part.points[i]);
+      hi = hi.cwiseMax(part.points[i]);
+      covered = covered && part.strip_covered[i];
+    }
+    const Vec3 c = 0.5 * (lo + hi);
+    double r = 0.0;
+    for (int i = first; i < last; ++i) r = std::max(r, (part.points[i] - c).norm());
+    part.cluster_centre.push_back(c);
+    part.cluster_radius.push_back(r);
+    part.cluster_covered.push_back(covered ? 1 : 0);
+  }
+}
+
 CrossSection make_cross_section(std::vector<Vec2> v) {
   const size_t n = v.size();
   if (n < 3) throw std::invalid_argument("a cross-section needs at least 3 vertices, got " + std::to_string(n));
@@ -207,7 +232,7 @@ VehiclePart mesh_part(const std::string& name, const std::string& material, cons
       }
   }
   part.strip_covered.assign(part.points.size(), 0);
-  for (const Vec3& p : part.points) part.bound_radius = std::max(part.bound_radius, p.norm());
+  finish_vehicle_part(part);
   return part;
 }
 
@@ -238,7 +263,7 @@ VehiclePart box_part(const std::string& name, const std::string& material, const
         }
     }
   part.strip_covered.assign(part.points.size(), 0);
-  for (const Vec3& p : part.points) part.bound_radius = std::max(part.bound_radius, p.norm());
+  finish_vehicle_part(part);
   return part;
 }
 
@@ -293,7 +318,7 @@ VehiclePart wheel_part(const std::string& name, const std::string& material, con
     const double dr = (r_end - inner_radius) / n_r;
     for (int i = 0; i <= n_r; ++i) ring(end.x(), r_end - i * dr, dr * (i == 0 || i == n_r ? 0.5 : 1.0), false, n_axial, 0.0);
   }
-  for (const Vec3& p : part.points) part.bound_radius = std::max(part.bound_radius, p.norm());
+  finish_vehicle_part(part);
   return part;
 }
 

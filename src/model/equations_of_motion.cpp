@@ -32,6 +32,8 @@ Workspace::Workspace(const Model& m)
     pc_workspace.push_back(contact::make_part_workspace(*c.vehicle_part));
     pc_result.emplace_back();
   }
+  pc_body_pose.resize(m.part_body_pairs.size());
+  pc_body_ref.resize(m.part_contacts.size());
 }
 
 // Free body: m a = F + m g;  I dw/dt = tau - w x I w  (body axes);  dq/dt from the Cardan map.

@@ -160,7 +160,12 @@ void compile(Model& m) {
   }
 
   // Part contacts: two bristle states each; no part may start more than 1 mm inside another.
+  m.part_body_pairs.clear();
   for (PartContact& c : m.part_contacts) {
+    const std::array<int, 2> bodies{c.vehicle.body, c.track.body};
+    const auto it = std::find(m.part_body_pairs.begin(), m.part_body_pairs.end(), bodies);
+    c.body_pair = static_cast<int>(it - m.part_body_pairs.begin());
+    if (it == m.part_body_pairs.end()) m.part_body_pairs.push_back(bodies);
     check_body_index(m, c.vehicle.body, c.name);
     check_body_index(m, c.track.body, c.name);
     if (!c.vehicle_part || !c.track_part) throw std::invalid_argument("compile: part contact '" + c.name + "' has no parts");

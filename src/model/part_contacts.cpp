@@ -5,24 +5,37 @@
 namespace quakerail::model {
 
 void apply_part_contacts(const Model& m, Part part, const double* y, double* ydot, Workspace& ws) {
+  // Pose of each vehicle body in each track body it has pairs with (shared by those pairs).
+  for (size_t g = 0; g < m.part_body_pairs.size(); ++g) {
+    const int bv = m.part_body_pairs[g][0], bt = m.part_body_pairs[g][1];
+    ws.pc_body_pose[g] = {ws.R_WB[bt].transpose() * ws.R_WB[bv], ws.R_WB[bt].transpose() * (ws.p_W[bv] - ws.p_W[bt])};
+  }
   for (size_t k = 0; k < m.part_contacts.size(); ++k) {
     const PartContact& c = m.part_contacts[k];
     if (!(part == Part::All || (part == Part::Implicit) == c.implicit)) continue;
     const int bv = c.vehicle.body, bt = c.track.body;
+    contact::PartPairResult& res = ws.pc_result[k];
+    contact::PartPairWorkspace& pw = ws.pc_workspace[k];
+    // Idle pair: nothing near at its last query, and no point of the part has moved relative to
+    // the track body (so to the track part) by the query's slack since: |dp| + |dR|_2 (|p_V| + r).
+    const contact::Pose& B = ws.pc_body_pose[c.body_pair];
+    if (pw.queried && pw.candidate_count == 0) {
+      const contact::Pose& B0 = ws.pc_body_ref[k];
+      const double lever = c.vehicle.p_B.norm() + c.vehicle_part->bound_radius;
+      if ((B.p - B0.p).norm() + lever * (B.R - B0.R).norm() * 0.7071067811865476 <= pw.requery_motion_m) {
+        res = contact::PartPairResult{};
+        const double beta = c.law.friction.relaxation_rate;
+        ydot[c.z_offset] = -beta * y[c.z_offset];
+        ydot[c.z_offset + 1] = -beta * y[c.z_offset + 1];
+        continue;
+      }
+    }
     // Frames P_V and P_T in world.
     const Mat3 R_V = ws.R_WB[bv] * c.vehicle.R_B;
     const Vec3 p_V = ws.p_W[bv] + ws.R_WB[bv] * c.vehicle.p_B;
     const Mat3 R_T = ws.R_WB[bt] * c.track.R_B;
     const Vec3 p_T = ws.p_W[bt] + ws.R_WB[bt] * c.track.p_B;
-    contact::PartPairResult& res = ws.pc_result[k];
-    contact::Pose X{R_T.transpose() * R_V, R_T.transpose() * (p_V - p_T)};
-    if (contact::part_pair_idle(*c.vehicle_part, ws.pc_workspace[k], X)) {
-      res = contact::PartPairResult{};
-      const double beta = c.law.friction.relaxation_rate;
-      ydot[c.z_offset] = -beta * y[c.z_offset];
-      ydot[c.z_offset + 1] = -beta * y[c.z_offset + 1];
-      continue;
-    }
+    const contact::Pose X{R_T.transpose() * R_V, R_T.transpose() * (p_V - p_T)};
     const Vec3 v_V = ws.v_W[bv] + ws.w_W[bv].cross(p_V - ws.p_W[bv]);
     const Vec3& w_T = ws.w_W[bt];
     contact::TargetMotion motion;
@@ -30,8 +43,9 @@ void apply_part_contacts(const Model& m, Part part, const double* y, double* ydo
     motion.V_TW.w = R_T.transpose() * (ws.w_W[bv] - w_T);
     motion.V_TW.v = R_T.transpose() * (v_V - ws.v_W[bt] - w_T.cross(p_V - ws.p_W[bt]));
 
-    contact::evaluate_part_pair(*c.vehicle_part, *c.track_part, c.law, c.broad_phase, motion, y + c.z_offset,
-                                ws.pc_workspace[k], res);
+    const long queries = pw.queries;
+    contact::evaluate_part_pair(*c.vehicle_part, *c.track_part, c.law, c.broad_phase, motion, y + c.z_offset, pw, res);
+    if (pw.queries != queries) ws.pc_body_ref[k] = B;
     ydot[c.z_offset] = res.bristle_rate.x();
     ydot[c.z_offset + 1] = res.bristle_rate.y();
     if (res.points_in_contact == 0) continue;

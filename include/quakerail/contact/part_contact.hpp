@@ -94,7 +94,16 @@ struct VehiclePart {
   std::vector<double> area;                 ///< [m^2]
   std::vector<std::uint8_t> strip_covered;  ///< 1: tread/flange point (see TrackPartSpec)
   double bound_radius = 0.0;                ///< max |point| [m]
+  /// Runs of kClusterSize consecutive points (the shapes emit them in spatial order: rings, grid
+  /// rows, triangle lattices) bounded by spheres, so a query skips far runs whole.
+  static constexpr int kClusterSize = 16;
+  std::vector<Vec3> cluster_centre;         ///< [m]
+  std::vector<double> cluster_radius;       ///< [m]
+  std::vector<std::uint8_t> cluster_covered;  ///< 1: every point of the run is strip-covered
 };
+
+/// Fills bound_radius and the clusters of a part whose points are set (the shape builders call it).
+void finish_vehicle_part(VehiclePart& part);
 
 /// Box of half extents h about `centre`, every face sampled on a rectangular grid of about
 /// `spacing` [m] including its edges and corners (trapezoid-rule areas).
@@ -161,15 +170,6 @@ struct PartPairResult {
   double penetration = 0.0;      ///< largest point penetration [m]
   int points_in_contact = 0;
 };
-
-/// True when the pair can be skipped at pose X (P_V in P_T): no candidate point at the last query
-/// and the part has not moved far enough since to need another. Its bristles then only relax:
-/// dz/dt = -relaxation_rate z, no force (what evaluate_part_pair would return).
-inline bool part_pair_idle(const VehiclePart& v, const PartPairWorkspace& ws, const Pose& X) {
-  return ws.queried && ws.candidate_count == 0 &&
-         (ws.X_query.p - X.p).norm() + v.bound_radius * (ws.X_query.R - X.R).norm() * 0.7071067811865476 <=
-             ws.requery_motion_m;
-}
 
 /// Evaluates one pair. `motion` = pose and twist of P_V in P_T (relative_motion); z = the pair's
 /// two bristle states. Allocation-free.

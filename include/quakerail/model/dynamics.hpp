@@ -52,6 +52,8 @@ struct Workspace {
   // Filled by the part-contact stage, per part contact.
   std::vector<contact::PartPairWorkspace> pc_workspace;
   std::vector<contact::PartPairResult> pc_result;
+  std::vector<contact::Pose> pc_body_pose;  // per body pair: vehicle body in track body frame
+  std::vector<contact::Pose> pc_body_ref;   // per pair: that pose at the pair's last query
 };
 
 /// Pose and velocity of every body at time t from the state (fills R_WB, p_W, v_W, w_B, w_W).

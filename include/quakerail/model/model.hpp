@@ -242,6 +242,7 @@ struct PartContact {
   contact::PartBroadPhase broad_phase;
   bool implicit = true;
   int z_offset = -1;                         // filled by compile(): the pair's two bristle states
+  int body_pair = -1;                        // filled by compile(): index into Model::part_body_pairs
 };
 
 /// Which terms go to the implicit part of an ImEx integrator (the rest is explicit).
@@ -262,6 +263,7 @@ struct Model {
   std::vector<StructureEnvelope> structure_envelopes;
   std::vector<WheelContact> wheel_contacts;
   std::vector<PartContact> part_contacts;
+  std::vector<std::array<int, 2>> part_body_pairs;  // filled by compile(): distinct (vehicle, track) bodies
   Vec3 gravity_W{0, 0, -9.80665};   // [m/s^2]
   ImexSplit split;
 
