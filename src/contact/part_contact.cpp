@@ -36,20 +36,34 @@ void query(const VehiclePart& v, const TrackPart& t, const PartBroadPhase& broad
   ws.queried = true;
   ws.X_query = X;
   ws.candidate_count = 0;
-  double nearest_other = std::numeric_limits<double>::infinity();
+  double nearest_point = std::numeric_limits<double>::infinity();  // exact bounds of points seen
   const int n = static_cast<int>(v.points.size());
-  for (int k = 0, first = 0; first < n; ++k, first += VehiclePart::kClusterSize) {
+  const int runs = static_cast<int>(v.cluster_centre.size());
+  constexpr int kRun = VehiclePart::kClusterSize;
+  for (int k = 0; k < runs; ++k) {
     // A whole run of points farther than the margin: its sphere's bound stands for all of them.
     const Vec3 C = X.R * v.cluster_centre[k] + X.p;
     double run_bound = box_distance(C, t.box_min, t.box_max) - v.cluster_radius[k];
     if (v.cluster_covered[k]) run_bound = std::max(run_bound, C.z() - v.cluster_radius[k] - t.spec.strip_cover_above_m);
-    if (run_bound >= broad.margin_m) {
-      nearest_other = std::min(nearest_other, run_bound);
-      continue;
-    }
-    query_points(v, t, broad, X, first, std::min(n, first + VehiclePart::kClusterSize), ws, nearest_other);
+    ws.run_bound[k] = run_bound;
+    if (run_bound >= broad.margin_m) continue;
+    ws.run_bound[k] = std::numeric_limits<double>::infinity();  // its points are seen one by one
+    query_points(v, t, broad, X, k * kRun, std::min(n, (k + 1) * kRun), ws, nearest_point);
   }
-  ws.requery_motion_m = 0.5 * nearest_other;
+  // The slack is the smallest bound left; refine the runs that set it (their points' own bounds
+  // are tighter than the sphere's) a few times, so a part far from everything is not re-queried
+  // after moving a sphere radius.
+  for (int pass = 0; pass < 4; ++pass) {
+    int k_min = -1;
+    for (int k = 0; k < runs; ++k)
+      if (ws.run_bound[k] < nearest_point && (k_min < 0 || ws.run_bound[k] < ws.run_bound[k_min])) k_min = k;
+    if (k_min < 0) break;
+    ws.run_bound[k_min] = std::numeric_limits<double>::infinity();
+    query_points(v, t, broad, X, k_min * kRun, std::min(n, (k_min + 1) * kRun), ws, nearest_point);
+  }
+  double nearest = nearest_point;
+  for (int k = 0; k < runs; ++k) nearest = std::min(nearest, ws.run_bound[k]);
+  ws.requery_motion_m = 0.5 * nearest;
 }
 
 // The points [first, last) of a run one by one.
@@ -72,6 +86,7 @@ void query_points(const VehiclePart& v, const TrackPart& t, const PartBroadPhase
 PartPairWorkspace make_part_workspace(const VehiclePart& part) {
   PartPairWorkspace ws;
   ws.candidates.assign(part.points.size(), 0);
+  ws.run_bound.assign(part.cluster_centre.size(), 0.0);
   return ws;
 }
 

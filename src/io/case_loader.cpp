@@ -310,6 +310,7 @@ bool build_railway(const View& root, const std::string& case_dir, Case& c, Check
     railway::attach_wheel_contacts(m, cars.back(), *setup, cp, prefix);
     if (parts) railway::attach_part_contacts(m, cars.back(), *parts, *setup, track, prefix);
     railway::add_visual_meshes(m, cars.back(), *setup, track, std::min(ip.car_spacing_m, vehicle.geometry.car_length_m + 1.0));
+    if (parts) railway::add_part_visuals(m, cars.back(), *parts, *setup, track);
   }
   for (int i = 1; i < n_cars; ++i)
     railway::add_intercar_members(m, vehicle, cars[i - 1], cars[i], ip, "joint" + std::to_string(i) + ".");

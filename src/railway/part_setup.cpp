@@ -215,4 +215,70 @@ void attach_part_contacts(model::Model& m, const CarLayout& car, const PartSetup
     for (const std::string& p : list) add(prefix + "carbody", cf, ps.carbody, prefix + p, section, structure(p));
 }
 
+namespace {
+
+// The side walls of a prism (visual: its ends are left open), in the frame f of the body.
+void add_prism(model::VisualMesh& mesh, const contact::TrackPart& p, const model::BodyFrame& f) {
+  const auto& v = p.spec.section.vertices;
+  const int n = static_cast<int>(v.size()), base = static_cast<int>(mesh.vertices_B.size());
+  for (double x : {p.spec.from_m, p.spec.to_m})
+    for (const Vec2& q : v) {
+      const Vec3 local = p.spec.axis == contact::ExtrusionAxis::X ? Vec3(x, q.x(), q.y()) : Vec3(q.x(), q.y(), x);
+      mesh.vertices_B.push_back(f.R_B * local + f.p_B);
+    }
+  for (int i = 0; i < n; ++i) {
+    const int a = base + i, b = base + (i + 1) % n, c = a + n, d = b + n;
+    mesh.triangles.push_back({a, b, d});
+    mesh.triangles.push_back({a, d, c});
+  }
+}
+
+// A box part (its sample grid's extent) as 12 triangles.
+void add_box(model::VisualMesh& mesh, const contact::VehiclePart& p, const model::BodyFrame& f) {
+  Vec3 lo = p.points.front(), hi = lo;
+  for (const Vec3& q : p.points) {
+    lo = lo.cwiseMin(q);
+    hi = hi.cwiseMax(q);
+  }
+  const int base = static_cast<int>(mesh.vertices_B.size());
+  for (int i = 0; i < 8; ++i)
+    mesh.vertices_B.push_back(f.R_B * Vec3(i & 1 ? hi.x() : lo.x(), i & 2 ? hi.y() : lo.y(), i & 4 ? hi.z() : lo.z()) + f.p_B);
+  const int faces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  for (const auto& q : faces) {
+    mesh.triangles.push_back({base + q[0], base + q[1], base + q[2]});
+    mesh.triangles.push_back({base + q[0], base + q[2], base + q[3]});
+  }
+}
+
+}  // namespace
+
+void add_part_visuals(model::Model& m, const CarLayout& car, const PartSetup& ps, const ContactSetup& contact,
+                      const TrackParameters& t) {
+  model::VisualMesh& section = m.bodies[car.section].visual;
+  section = {};
+  const model::BodyFrame sf{car.section, Mat3::Identity(), Vec3::Zero()};
+  for (const auto& p : ps.structure) add_prism(section, *p, sf);
+  for (int k = 0; k < 4; ++k)
+    for (int s = 0; s < 2; ++s) {
+      model::VisualMesh& rail = m.bodies[car.rails[k][s]].visual;
+      rail = {};
+      add_prism(rail, *ps.rail[s], rail_frame_in_body(contact, t, s));
+    }
+  const model::BodyFrame id{0, Mat3::Identity(), Vec3::Zero()};
+  model::VisualMesh& carbody = m.bodies[car.carbody].visual;
+  carbody = {};
+  add_box(carbody, *ps.carbody, id);
+  for (int b = 0; b < 2; ++b) {
+    model::VisualMesh& bogie = m.bodies[car.bogies[b]].visual;
+    bogie = {};
+    add_box(bogie, *ps.bogie_frame, id);
+  }
+  for (int k = 0; k < 4; ++k) {
+    model::VisualMesh& ws = m.bodies[car.wheelsets[k]].visual;  // keeps the wheels
+    add_box(ws, *ps.axle_box[0], id);
+    add_box(ws, *ps.axle_box[1], id);
+    add_box(ws, *ps.gear_case, id);
+  }
+}
+
 }  // namespace quakerail::railway

@@ -271,3 +271,17 @@ TEST(PartContactConservation, IsolatedPairConservesMomentumAndAngularMomentumWit
   EXPECT_LT((P1 - P0).norm(), 1e-9 * P0.norm());
   EXPECT_LT((L1 - L0).norm(), 1e-7 * L0.norm());
 }
+
+TEST(PartContactInput, PartsThatOverlapAtTheReferencePoseAreRefused) {
+  contact::PartLaw law;
+  BoxOnBase s = box_on_base(Vec3(0.3, 0.3, 0.1), 100, 0.1, law);
+  s.m.bodies[1].position0_W.z() = 0.1 - 0.02;  // 20 mm into the base
+  try {
+    model::compile(s.m);
+    FAIL() << "an overlap of 20 mm was accepted";
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("'block' and 'base' overlap by 20.0"), std::string::npos) << what;
+    EXPECT_NE(what.find("move one of them"), std::string::npos) << what;
+  }
+}

@@ -155,6 +155,7 @@ struct PartPairWorkspace {
   double requery_motion_m = 0;  ///< re-query once the motion bound exceeds this [m]
   std::vector<int> candidates;  ///< capacity = point count
   int candidate_count = 0;
+  std::vector<double> run_bound;  ///< per run of points: its sphere's distance bound (scratch)
   long queries = 0, point_evaluations = 0, evaluations = 0;
 };
 PartPairWorkspace make_part_workspace(const VehiclePart& part);

@@ -85,4 +85,10 @@ std::shared_ptr<const PartSetup> build_part_setup(const ViaductParameters& viadu
 void attach_part_contacts(model::Model& m, const CarLayout& car, const PartSetup& parts, const ContactSetup& contact,
                           const TrackParameters& track, const std::string& prefix);
 
+/// Animation shapes of the parts (call after add_visual_meshes, replacing its slab box and rail
+/// heads): the structure prisms on the section body, each rail piece's whole cross-section, the
+/// carbody, bogie-frame, axle-box and gear-case boxes. Visual only.
+void add_part_visuals(model::Model& m, const CarLayout& car, const PartSetup& parts, const ContactSetup& contact,
+                      const TrackParameters& track);
+
 }  // namespace quakerail::railway
