@@ -7,7 +7,9 @@ add_library(quakerail_excitation STATIC
   csv_reader.cpp
   motion_table.cpp
   record_processing.cpp
-  ground_motion3.cpp)
+  ground_motion3.cpp
+  intensity_measures.cpp
+  synthetic_record.cpp)
 add_library(quakerail::excitation ALIAS quakerail_excitation)
 target_include_directories(quakerail_excitation PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(quakerail_excitation

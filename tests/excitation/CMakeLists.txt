@@ -11,4 +11,6 @@ quakerail_add_test(excitation_tests
     record_processing_test.cpp
     ground_motion3_test.cpp
     el_centro_test.cpp
+    intensity_measures_test.cpp
+    synthetic_record_test.cpp
   LIBS quakerail::excitation)
