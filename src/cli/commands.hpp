@@ -15,5 +15,7 @@ void add_schema_command(CLI::App& app);
 void add_sweep_command(CLI::App& app);
 void add_plot_command(CLI::App& app);
 void add_compare_command(CLI::App& app);
+void add_motion_command(CLI::App& app);
+void add_synth_command(CLI::App& app);
 
 }  // namespace quakerail::cli

@@ -67,6 +67,8 @@ int main(int argc, char** argv) {
   quakerail::cli::add_plot_command(app);
   quakerail::cli::add_compare_command(app);
   quakerail::cli::add_geometry_command(app);
+  quakerail::cli::add_motion_command(app);
+  quakerail::cli::add_synth_command(app);
   if (reject_unknown_subcommand(app, argc, argv)) return quakerail::cli::kBadInput;
   try {
     app.parse(argc, argv);

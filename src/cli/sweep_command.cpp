@@ -2,12 +2,15 @@
 #include <fmt/core.h>
 
 #include <filesystem>
+#include <fstream>
 #include <memory>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "commands.hpp"
+#include <nlohmann/json.hpp>
+
 #include "quakerail/study/sweep.hpp"
 
 namespace quakerail::cli {
@@ -41,6 +44,24 @@ void parse_shard(const std::string& text, study::SweepOptions& o) {
   }
   if (o.shard_count < 1 || o.shard_index < 0 || o.shard_index >= o.shard_count)
     throw CLI::ValidationError("--shard", "expected I/N with 0 <= I < N, got '" + text + "'");
+}
+
+// A suite's outcome: per case the fitted median and beta with their intervals, or why there is none.
+void print_fragility_summary(const study::Study& s, const study::SweepReport& rep, const std::string& out_dir) {
+  fmt::print("{}: {} tasks ({} records x {} levels of {}), fragility in {}/fragility.csv and fragility_fit.json\n", s.name,
+             rep.limits.size(), s.suite->records.size(), s.suite->levels.size(), s.suite->measure, out_dir);
+  std::ifstream in(out_dir + "/fragility_fit.json");
+  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+  if (j.is_discarded() || !j.contains("cases")) return;
+  for (const auto& [name, c] : j["cases"].items()) {
+    if (c.value("status", "") == "ok")
+      fmt::print("  {}: median {:.4g} {} [{:.4g}, {:.4g}], beta {:.3g} [{:.3g}, {:.3g}] ({} of {} runs derailed)\n", name,
+                 c["median"].get<double>(), s.suite->unit, c["median_interval"][0].get<double>(),
+                 c["median_interval"][1].get<double>(), c["beta"].get<double>(), c["beta_interval"][0].get<double>(),
+                 c["beta_interval"][1].get<double>(), c["derailed"].get<int>(), c["runs"].get<int>());
+    else
+      fmt::print("  {}: {}\n", name, c.value("message", c.value("status", "")));
+  }
 }
 
 void run_sweep_command(const SweepArgs& a) {
@@ -79,7 +100,11 @@ void run_sweep_command(const SweepArgs& a) {
 
   // Summary and exit code: 1 if a run failed or a task is incomplete.
   const int incomplete = rep.incomplete();
-  fmt::print("{}: {} tasks, limits in {}/limits.csv\n", s.name, rep.limits.size(), a.out_dir);
+  if (s.suite) {
+    print_fragility_summary(s, rep, a.out_dir);
+  } else {
+    fmt::print("{}: {} tasks, limits in {}/limits.csv\n", s.name, rep.limits.size(), a.out_dir);
+  }
   if (rep.skipped_lines > 0)
     fmt::print(stderr, "sweep: skipped {} incomplete line(s) of runs.jsonl (a killed sweep's last line)\n", rep.skipped_lines);
   if (rep.runs_failed > 0)
@@ -102,7 +127,7 @@ void add_sweep_command(CLI::App& app) {
   cmd->add_option("--set", a->sets, "override a study key: KEY=VALUE (repeatable)");
   cmd->add_option("--shard", a->shard, "run only the tasks t with t % N == I (I/N, 0-based; with amplitude.guess_from, the frequencies f with f % N == I), e.g. for job arrays");
   cmd->add_option("--merge", a->merge, "first merge the runs.jsonl of these output directories into OUTDIR")->expected(1, -1);
-  cmd->add_flag("--limits-only", a->limits_only, "run nothing: rewrite limits.csv and limits.json from runs.jsonl");
+  cmd->add_flag("--limits-only", a->limits_only, "run nothing: rewrite limits.csv and limits.json (a suite: fragility.csv, fragility_fit.json) from runs.jsonl");
   cmd->add_flag("-q,--quiet", a->quiet, "no progress on stderr");
   cmd->add_option("--mpi", a->mpi, "MPI ranks: auto (when started by mpirun/srun), on, off")
       ->check(CLI::IsMember({"auto", "on", "off"}));

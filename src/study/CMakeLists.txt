@@ -8,12 +8,14 @@ add_library(quakerail_study STATIC
   progress.cpp
   sweep.cpp
   sweep_mpi.cpp
-  plot_scripts.cpp)
+  plot_scripts.cpp
+  fragility.cpp
+  suite_outputs.cpp)
 add_library(quakerail::study ALIAS quakerail_study)
 target_include_directories(quakerail_study PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(quakerail_study
   PUBLIC quakerail_io
-  PRIVATE fmt::fmt Threads::Threads quakerail_warnings)
+  PRIVATE quakerail_excitation fmt::fmt Threads::Threads quakerail_warnings)
 
 # The figure scripts are found in the source tree (a `--scripts DIR` option overrides it).
 target_compile_definitions(quakerail_study PRIVATE

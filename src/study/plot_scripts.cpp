@@ -60,6 +60,13 @@ std::vector<PlotJob> plot_jobs(const std::string& results_dir, const PlotOptions
                       "limit ratio of " + limits.string()});
   }
 
+  // Fragility curves of a suite from fragility.csv (+ fragility_band.csv, fragility_fit.json).
+  const fs::path fragility = dir / "fragility.csv";
+  if (fs::is_regular_file(fragility))
+    jobs.push_back({{opt.python, script("fragility.py"), dir.string(), "--out", (dir / "figures" / "fragility").string(),
+                     "--formats", opt.formats},
+                    "fragility curves of " + fragility.string()});
+
   // Time histories of the folder itself and of every saved run below runs/.
   std::vector<fs::path> run_dirs;
   if (fs::is_regular_file(dir / "timeseries.csv")) run_dirs.push_back(dir);
@@ -72,7 +79,7 @@ std::vector<PlotJob> plot_jobs(const std::string& results_dir, const PlotOptions
                      "--formats", opt.formats},
                     "time histories of " + r.string()});
 
-  if (jobs.empty()) throw std::runtime_error(results_dir + " has no limits.csv and no timeseries.csv");
+  if (jobs.empty()) throw std::runtime_error(results_dir + " has no limits.csv, fragility.csv or timeseries.csv");
   return jobs;
 }
 

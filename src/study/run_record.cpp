@@ -48,6 +48,11 @@ std::string to_json_line(const RunRecord& r, const Verdict& verdict) {
   j["case"] = r.case_name;
   j["frequency_hz"] = r.frequency_hz;
   j["amplitude_mm"] = r.amplitude_mm;
+  if (!r.im.empty()) {
+    j["im"] = r.im;
+    j["im_level"] = r.im_level;
+    j["scale"] = r.scale;
+  }
   j["overrides"] = r.overrides;
   j["stop_at_derailment"] = r.stop_at_derailment;
   // Outcome under the criteria of the sweep that wrote the line (replays re-judge the raw facts).
@@ -85,6 +90,9 @@ bool from_json_line(const std::string& line, RunRecord* out) {
     r.case_name = j.at("case").get<std::string>();
     r.frequency_hz = j.at("frequency_hz").get<double>();
     r.amplitude_mm = j.at("amplitude_mm").get<double>();
+    r.im = j.value("im", "");
+    r.im_level = j.value("im_level", 0.0);
+    r.scale = j.value("scale", 0.0);
     r.overrides = j.at("overrides").get<std::vector<std::string>>();
     r.stop_at_derailment = j.at("stop_at_derailment").get<bool>();
     r.ok = j.at("status").get<std::string>() == "ok";

@@ -8,6 +8,12 @@
 
 #include "quakerail/study/study_file.hpp"
 
+#include <fmt/core.h>
+
+#include <nlohmann/json.hpp>
+
+#include "quakerail/excitation/intensity_measures.hpp"
+
 namespace quakerail::study {
 
 namespace {
@@ -132,6 +138,75 @@ Criteria read_criteria(const io::View& root, Issues& is) {
   return c;
 }
 
+// A record path's format: .at2 (any case) -> at2, else csv.
+std::string format_of(const std::filesystem::path& p) {
+  std::string ext = p.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext == ".at2" ? "at2" : "csv";
+}
+
+// suite: the records (read now, to know their measure and length), the levels, the settings.
+Suite read_suite(const io::View& v, const std::string& base_dir, Issues& is) {
+  Suite su;
+  su.measure = v.string("measure");
+  const auto measure = excitation::parse_scalable_measure(su.measure);
+  su.unit = std::string(excitation::unit_of(*measure));
+  su.records_key = v.string("records_key");
+  su.bootstrap = v.integer("bootstrap");
+  su.seed = static_cast<std::uint64_t>(v.integer("seed"));
+  std::set<std::string> seen;
+  for (const io::View& r : v.list("records")) {
+    SuiteRecord rec;
+    rec.name = r.string("name");
+    if (!plain_name(rec.name)) is.list.push_back(r.issue("name", "record names may use letters, digits, '_', '-' and '.' only"));
+    if (!seen.insert(rec.name).second) is.list.push_back(r.issue("name", "duplicate record name '" + rec.name + "'"));
+    const std::filesystem::path f = r.string("file");
+    rec.file = std::filesystem::absolute(f.is_absolute() ? f : std::filesystem::path(base_dir) / f).lexically_normal().string();
+    rec.format = r.has("format") ? r.string("format") : format_of(rec.file);
+    rec.unit = r.string("unit");
+    rec.axis = r.string("axis");
+    try {
+      excitation::GroundMotionRecord g;
+      if (rec.format == "at2") {
+        g = excitation::read_peer_at2(rec.file);
+      } else {
+        const auto unit = rec.unit == "g" ? excitation::AccelerationUnit::g : excitation::AccelerationUnit::m_per_s2;
+        g = excitation::read_csv_record(rec.file, {unit, 0.0});
+      }
+      rec.im_value = excitation::measure_value(g, *measure);
+      rec.t_end_s = g.t_end();
+      if (!(rec.im_value > 0))
+        is.list.push_back(r.issue("file", fmt::format("record '{}' has {} = 0, so it cannot be scaled to a level", rec.name, su.measure)));
+    } catch (const InputError& e) {
+      for (InputIssue i : e.issues()) {
+        i.message = "(suite record '" + rec.name + "' of " + r.location().file + ") " + i.message;
+        is.list.push_back(std::move(i));
+      }
+    }
+    su.records.push_back(std::move(rec));
+  }
+  su.levels = v.numbers("levels");
+  for (double l : su.levels)
+    if (!(l > 0) || !std::isfinite(l))
+      is.list.push_back(v.issue("levels", fmt::format("every level must be > 0 {}, got {}", su.unit, l)));
+  std::sort(su.levels.begin(), su.levels.end());
+  if (su.levels.empty()) is.list.push_back(v.issue("levels", "needs at least one level [" + su.unit + "]"));
+  if (std::adjacent_find(su.levels.begin(), su.levels.end()) != su.levels.end())
+    is.list.push_back(v.issue("levels", "levels must be distinct"));
+  for (double& l : su.levels) l = round9(l);
+  return su;
+}
+
+// A suite's internal cases: one per (excitation case, record), named `<case>.<record>`.
+std::vector<ExcitationCase> suite_cases(const std::vector<ExcitationCase>& cases, const Suite& su) {
+  std::vector<ExcitationCase> out;
+  for (const ExcitationCase& c : cases)
+    for (std::size_t r = 0; r < su.records.size(); ++r)
+      out.push_back({c.name + "." + su.records[r].name, c.overrides, c.name, static_cast<int>(r)});
+  std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.name < b.name; });
+  return out;
+}
+
 Study build(const io::Document& doc, const std::string& base_dir) {
   const io::View root(doc, study_schema());
   Issues is{doc, {}};
@@ -147,33 +222,46 @@ Study build(const io::Document& doc, const std::string& base_dir) {
     is.list.push_back(root.issue("base_case", "no case file at " + s.base_case + " (paths are relative to the study file)"));
   s.overrides = root.strings("overrides");
 
-  // Frequencies and excitation cases (free-form keys, checked here).
-  s.frequencies_hz = read_frequencies(root.raw("frequencies_hz"), is);
+  // A suite replaces frequencies and amplitudes: one "frequency" 0 per task, levels per run.
   s.cases = read_cases(root.raw("excitation_cases"), is);
+  if (root.has("suite")) {
+    for (const char* k : {"frequencies_hz", "amplitude"})
+      if (root.has(k)) is.list.push_back(root.issue(k, "not used in a suite study (the levels are suite.levels)"));
+    s.suite = read_suite(root.map("suite"), base_dir, is);
+    s.cases = suite_cases(s.cases, *s.suite);
+    s.frequencies_hz = {0};
+  } else {
+    for (const char* k : {"frequencies_hz", "amplitude"})
+      if (!root.has(k)) is.list.push_back(root.issue(k, "required (or give `suite` for a suite of records)"));
+    if (!is.list.empty()) throw InputError(is.list);
+    s.frequencies_hz = read_frequencies(root.raw("frequencies_hz"), is);
+  }
 
   // Amplitude grid and search.
   const io::View a = root.map("amplitude");
-  s.amplitude.from_mm = a.number("from_mm");
-  s.amplitude.to_mm = a.number("to_mm");
-  s.amplitude.resolution_mm = a.number("resolution_mm");
-  s.amplitude.method = a.string("method") == "bisection" ? SearchMethod::Bisection : SearchMethod::Stepping;
-  s.amplitude.bracket = a.string("bracket") == "doubling" ? Bracket::Doubling : Bracket::Range;
-  s.amplitude.check_steps = a.integer("check_steps");
-  if (const std::string g = a.string("guess_from"); !g.empty()) {
-    const auto it = std::find_if(s.cases.begin(), s.cases.end(), [&](const ExcitationCase& c) { return c.name == g; });
-    std::string names;
-    for (const auto& c : s.cases) names += (names.empty() ? "" : ", ") + c.name;
-    if (it == s.cases.end())
-      is.list.push_back(a.issue("guess_from", "'" + g + "' is not an excitation case (cases: " + names + ")"));
-    else if (s.amplitude.method != SearchMethod::Bisection)
-      is.list.push_back(a.issue("guess_from", "needs method: bisection (stepping always starts at from_mm)"));
-    else
-      s.guess_case = static_cast<int>(it - s.cases.begin());
+  if (!s.suite) {
+    s.amplitude.from_mm = a.number("from_mm");
+    s.amplitude.to_mm = a.number("to_mm");
+    s.amplitude.resolution_mm = a.number("resolution_mm");
+    s.amplitude.method = a.string("method") == "bisection" ? SearchMethod::Bisection : SearchMethod::Stepping;
+    s.amplitude.bracket = a.string("bracket") == "doubling" ? Bracket::Doubling : Bracket::Range;
+    s.amplitude.check_steps = a.integer("check_steps");
+    if (const std::string g = a.string("guess_from"); !g.empty()) {
+      const auto it = std::find_if(s.cases.begin(), s.cases.end(), [&](const ExcitationCase& c) { return c.name == g; });
+      std::string names;
+      for (const auto& c : s.cases) names += (names.empty() ? "" : ", ") + c.name;
+      if (it == s.cases.end())
+        is.list.push_back(a.issue("guess_from", "'" + g + "' is not an excitation case (cases: " + names + ")"));
+      else if (s.amplitude.method != SearchMethod::Bisection)
+        is.list.push_back(a.issue("guess_from", "needs method: bisection (stepping always starts at from_mm)"));
+      else
+        s.guess_case = static_cast<int>(it - s.cases.begin());
+    }
+    if (s.amplitude.to_mm < s.amplitude.from_mm)
+      is.list.push_back(a.issue("to_mm", "must be >= from_mm (" + format_number(s.amplitude.from_mm) + " mm)"));
+    else if ((s.amplitude.to_mm - s.amplitude.from_mm) / s.amplitude.resolution_mm > 1e6)
+      is.list.push_back(a.issue("resolution_mm", "gives more than 1e6 grid amplitudes"));
   }
-  if (s.amplitude.to_mm < s.amplitude.from_mm)
-    is.list.push_back(a.issue("to_mm", "must be >= from_mm (" + format_number(s.amplitude.from_mm) + " mm)"));
-  else if ((s.amplitude.to_mm - s.amplitude.from_mm) / s.amplitude.resolution_mm > 1e6)
-    is.list.push_back(a.issue("resolution_mm", "gives more than 1e6 grid amplitudes"));
 
   // Keys set per run; the amplitude key's unit comes from its name.
   s.frequency_key = root.string("frequency_key");
@@ -226,6 +314,25 @@ Study load_study_text(const std::string& text, const std::string& name, const st
 
 double run_end_time_s(const Study& s, double frequency_hz) {
   return round9(s.duration.start_s + s.duration.periods / frequency_hz + s.duration.free_s);
+}
+
+double suite_scale(const Study& s, const ExcitationCase& c, double level) {
+  return level / s.suite->records[static_cast<std::size_t>(c.record)].im_value;
+}
+
+std::vector<std::string> suite_run_overrides(const Study& s, const ExcitationCase& c, double level) {
+  const SuiteRecord& r = s.suite->records[static_cast<std::size_t>(c.record)];
+  std::vector<std::string> o = s.overrides;
+  o.insert(o.end(), c.overrides.begin(), c.overrides.end());
+  o.push_back(fmt::format("{}=[{{file: {}, format: {}, unit: {}, axis: {}, scale: {}, start_s: {}}}]", s.suite->records_key,
+                          nlohmann::json(r.file).dump(), r.format, r.unit, r.axis, format_number(suite_scale(s, c, level)),
+                          format_number(s.duration.start_s)));
+  if (!s.duration.key.empty())
+    o.push_back(s.duration.key + "=" + format_number(round9(s.duration.start_s + r.t_end_s + s.duration.free_s)));
+  if (!s.duration.periods_key.empty()) o.push_back(s.duration.periods_key + "=" + format_number(s.duration.periods));
+  if (!s.stop_at_derailment_key.empty())
+    o.push_back(s.stop_at_derailment_key + "=" + (effective_stop_at_derailment(s) ? "true" : "false"));
+  return o;
 }
 
 bool effective_stop_at_derailment(const Study& s) { return s.stop_at_derailment && s.criteria.any; }

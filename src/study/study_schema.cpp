@@ -37,22 +37,50 @@ const Schema kDurationSchema{
     "free response), written to the case key `key`.",
     {
         number("periods").min_exclusive(0).max(1e4).def("5").doc("excitation periods"),
-        number("free_s", "s").min(0).def("5").doc("free response after the excitation"),
-        number("start_s", "s").min(0).def("0").doc("when the excitation starts in the case"),
+        number("free_s", "s").min(0).def("5").doc("free response after the excitation (suite: after the record's last sample)"),
+        number("start_s", "s").min(0).def("0").doc("when the excitation starts in the case (suite: simulation time of record time 0)"),
         string("key").def("time.end_s").doc("case key of the end time; empty: keep the case's end time"),
         string("periods_key").def("\"\"").doc("case key that also receives `periods` (e.g. the sine's cycle count); empty: not set"),
+    }};
+
+const Schema kSuiteRecordSchema{
+    "records",
+    "One ground-motion record of the suite (one component; its axis in the track frame).",
+    {
+        string("name").required().doc("short name (letters, digits, '_', '-', '.'): runs are named `<case>.<name>`"),
+        string("file").required().doc("record file, relative to the study file (PEER .AT2 or two-column CSV, e.g. from `quakerail synth`)"),
+        enumeration("format", {"at2", "csv"}).doc("default from the extension (.at2 -> at2, else csv)"),
+        enumeration("unit", {"g", "mps2"}).def("g").doc("acceleration unit of a CSV file"),
+        enumeration("axis", {"x", "y", "z"}).def("y").doc("track-frame axis the record drives"),
+    }};
+
+const Schema kSuiteSchema{
+    "suite",
+    "A suite of records (multiple-stripe analysis): every record is scaled to every level of the "
+    "intensity measure and run once; the sweep then writes fragility.csv and fragility_fit.json "
+    "(docs/studies.md). Replaces frequencies_hz and amplitude.",
+    {
+        map_list("records", &kSuiteRecordSchema).required().doc("the records"),
+        enumeration("measure", {"pga", "pgv", "housner_si", "japanese_si"}).def("pga")
+            .doc("intensity measure the records are scaled to (docs/ground_motions.md): pga [m/s^2], pgv [m/s], housner_si [m], japanese_si [m/s]"),
+        number_list("levels").required().doc("target levels of the measure, in its SI unit (m/s^2 for pga)"),
+        string("records_key").def("excitation.records").doc("case key that receives the scaled record (a list of one record map)"),
+        integer("bootstrap").min(0).max(100000).def("500").doc("bootstrap replicates of the fragility fit (resampling records)"),
+        integer("seed").min(0).def("1").doc("seed of the bootstrap"),
     }};
 
 const Schema kStudySchema{
     "study file",
     "A derailment-limit study: for each excitation case and frequency, the amplitude just before "
-    "derailment. Every run is the base case with `--set` overrides.",
+    "derailment; or, with `suite`, every record of a suite at every intensity level. Every run is "
+    "the base case with `--set` overrides.",
     {
         map("study", &kStudyInfoSchema).doc("name and description"),
         string("base_case").required().doc("case file swept (path relative to the study file)"),
         string_list("overrides").doc("`KEY=VALUE` overrides applied to every run before the excitation case's"),
-        any("frequencies_hz").required().doc("frequencies [Hz]: a list `[0.5, 1.0]` or a range `{from: 0.5, step: 0.1, to: 3.0}` (both ends included)"),
-        map("amplitude", &kAmplitudeSchema).required().doc("amplitude grid and limit search"),
+        any("frequencies_hz").doc("required without `suite`: frequencies [Hz]: a list `[0.5, 1.0]` or a range `{from: 0.5, step: 0.1, to: 3.0}` (both ends included)"),
+        map("amplitude", &kAmplitudeSchema).doc("required without `suite`: amplitude grid and limit search"),
+        map("suite", &kSuiteSchema).doc("a suite of records scaled to intensity levels instead of the sine sweep"),
         any("excitation_cases").def("{base: []}").doc("named excitation cases, each a list of `KEY=VALUE` overrides: `{single_car: [], car1_only: [\"excitation.sections=[1]\"]}`"),
         string("frequency_key").def("excitation.sine.frequency_hz").doc("case key the sweep sets to the frequency in Hz"),
         string("amplitude_key").def("excitation.sine.amplitude_mm").doc("case key the sweep sets to the amplitude; in mm if it ends in `_mm`, in m if it ends in `_m`"),

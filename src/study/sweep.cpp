@@ -35,9 +35,10 @@ TaskLimit search_task(const Study& s, const Task& t, const RunIndex& known, std:
   TaskLimit tl{c.name, f, {}, false};
   std::vector<Evaluation> seen;
 
-  // Oracle: the recorded run if there is one, else a new run (or the end of a replay).
+  // Oracle: the recorded run if there is one, else a new run (or the end of a replay). In a
+  // suite, `a` is the intensity level.
   auto oracle = [&](double a) {
-    const auto overrides = run_overrides(s, c, f, a);
+    const auto overrides = s.suite ? suite_run_overrides(s, c, a) : run_overrides(s, c, f, a);
     Outcome o;
     if (auto it = known.find(run_key(c.name, overrides, stop)); it != known.end()) {
       o = judge(it->second, s.criteria).outcome;
@@ -52,6 +53,12 @@ TaskLimit search_task(const Study& s, const Task& t, const RunIndex& known, std:
   SearchOptions opt = s.amplitude;
   opt.guess_mm = guess_mm;
   try {
+    if (s.suite) {  // every level, no search
+      for (double level : s.suite->levels) oracle(level);
+      tl.result.evaluations = seen;
+      tl.complete = true;
+      return tl;
+    }
     tl.result = search_limit(opt, oracle);
     tl.complete = true;
   } catch (const MissingRun&) {
@@ -104,6 +111,7 @@ int next_ready(const Study& s, const std::vector<Task>& order, const std::vector
 
 std::string timeseries_dir(const std::string& out_dir, const Study& s, const Task& t, double amplitude_mm) {
   if (!s.save_timeseries) return {};
+  if (s.suite) return out_dir + "/runs/" + s.cases[t.case_index].name + "/" + s.suite->measure + "_" + format_number(amplitude_mm);
   return out_dir + "/runs/" + s.cases[t.case_index].name + "/" + format_number(s.frequencies_hz[t.frequency_index]) +
          "Hz_" + format_number(amplitude_mm) + "mm";
 }
@@ -112,11 +120,18 @@ RunRecord execute_and_log(const Study& s, const Task& t, const std::vector<std::
                           double amplitude_mm, const std::string& out_dir, RunLog* log) {
   RunRecord r = execute_run(s, s.cases[t.case_index].name, s.frequencies_hz[t.frequency_index], amplitude_mm,
                             overrides, timeseries_dir(out_dir, s, t, amplitude_mm));
+  if (s.suite) {  // the level is not an amplitude
+    r.amplitude_mm = 0;
+    r.im = s.suite->measure;
+    r.im_level = amplitude_mm;
+    r.scale = suite_scale(s, s.cases[t.case_index], amplitude_mm);
+  }
   if (log) log->append(to_json_line(r, judge(r, s.criteria)));
   return r;
 }
 
 double expected_runs_per_task(const Study& s) {
+  if (s.suite) return static_cast<double>(s.suite->levels.size());
   const double n = static_cast<double>(amplitude_grid(s.amplitude).size());
   if (s.amplitude.method == SearchMethod::Bisection) return std::ceil(std::log2(n)) + 2 + 2 * s.amplitude.check_steps;
   return n / 2 + s.amplitude.check_steps;
@@ -140,7 +155,8 @@ void finish(const Study& s, const SweepOptions& opt, const std::vector<Task>& ta
     evaluations += rep.limits.back().result.runs();
   }
   rep.runs_reused = std::max(0, evaluations - rep.runs_executed);
-  write_limits(opt.out_dir, s, rep.limits);
+  if (s.suite) write_suite_outputs(opt.out_dir, s, rep.limits);
+  else write_limits(opt.out_dir, s, rep.limits);
   rep.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
@@ -170,11 +186,12 @@ int SweepReport::incomplete() const {
 
 void preflight(const Study& s) {
   std::vector<InputIssue> issues;
-  const double a0 = amplitude_grid(s.amplitude).front();
+  const double a0 = s.suite ? s.suite->levels.front() : amplitude_grid(s.amplitude).front();
   for (const ExcitationCase& c : s.cases) {
     try {
       // The case must load with its overrides; event criteria must name elements with events.
-      const io::Case k = io::load_case(s.base_case, run_overrides(s, c, s.frequencies_hz.front(), a0));
+      const io::Case k = io::load_case(
+          s.base_case, s.suite ? suite_run_overrides(s, c, a0) : run_overrides(s, c, s.frequencies_hz.front(), a0));
       std::vector<std::string> names;
       for (const auto& e : k.model.multilinear_springs) names.push_back(e.name);
       for (const auto& e : k.model.windowed_dampers) names.push_back(e.name);

@@ -47,3 +47,11 @@ set_tests_properties(study.bad_study_key PROPERTIES
 add_test(NAME study.bad_study_exit_code
          COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:quakerail> -DSTUDY=${study_data}/bad_key.study.yaml
                  -DOUT=${study_out}/bad -DEXPECT=2 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+
+# A suite of records (data/suite.study.yaml, 4 runs of the single car): -j 1, -j 2, MPI, resume
+# and shards give byte-identical suite.csv, fragility.csv and fragility_fit.json.
+add_test(NAME study.suite_identical_across_workers_resume_shards
+         COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:quakerail> -DSTUDY=${study_data}/suite.study.yaml
+                 -DOUT=${study_out}/suite -DMPIEXEC=${MPIEXEC_EXECUTABLE} -DMPI_NO_LEAK_CHECK=${sanitized}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/suite_identical.cmake)
+set_tests_properties(study.suite_identical_across_workers_resume_shards PROPERTIES TIMEOUT 180)

@@ -1,6 +1,8 @@
 // Figures of saved results, drawn by the matplotlib scripts in scripts/plot/:
 //   limits.csv      -> limit_diagram.py (amplitude just before derailment vs frequency, with lines
 //                      of constant acceleration) and limit_ratio.py (each case / the reference case)
+//   fragility.csv   -> fragility.py (probability of derailment vs the intensity measure, the
+//                      lognormal fit and its bootstrap band)
 //   timeseries.csv  -> time_histories.py (wheel/rail displacement, carbody, coupler buffers, yaw
 //                      damper; only the groups whose channels exist)
 // Figures go to <folder>/figures/ as PNG and SVG.

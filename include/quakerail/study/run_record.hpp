@@ -30,6 +30,9 @@ struct RunRecord {
   double amplitude_mm = 0;
   std::vector<std::string> overrides;   ///< every --set applied to the base case, in order
   bool stop_at_derailment = false;      ///< passed to the solver
+  std::string im;                        ///< suite: the intensity measure (empty otherwise)
+  double im_level = 0;                   ///< suite: the level the record was scaled to
+  double scale = 0;                      ///< suite: the factor on the record
   // what happened
   bool ok = true;                        ///< false: the run failed (cause in `failure`)
   std::string failure;

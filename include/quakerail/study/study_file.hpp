@@ -8,6 +8,8 @@
 // name ends in `_m` receives metres.
 #pragma once
 
+#include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,9 +19,34 @@
 namespace quakerail::study {
 
 /// One named excitation case: overrides applied to the base case (e.g. "excitation.sections=[1]").
+/// In a suite study, one per (excitation case, record), named `<case>.<record>`.
 struct ExcitationCase {
   std::string name;
   std::vector<std::string> overrides;
+  std::string group;   ///< suite: the excitation case (the fragility curve it belongs to)
+  int record = -1;     ///< suite: index into Suite::records
+};
+
+/// One ground-motion record of a suite (a CSV or AT2 component driving one axis).
+struct SuiteRecord {
+  std::string name;
+  std::string file;          ///< absolute path
+  std::string format;        ///< "at2" or "csv"
+  std::string unit = "g";    ///< CSV acceleration unit: "g" or "mps2"
+  std::string axis = "y";
+  double im_value = 0;       ///< the record's intensity measure as given (unit of Suite::measure)
+  double t_end_s = 0;        ///< time of its last sample [s]
+};
+
+/// A suite of records, each scaled to every level of one intensity measure (multiple stripes).
+struct Suite {
+  std::string measure = "pga";          ///< pga | pgv | housner_si | japanese_si
+  std::string unit = "m/s^2";           ///< SI unit of the measure
+  std::vector<double> levels;           ///< ascending, distinct, > 0 [unit]
+  std::vector<SuiteRecord> records;
+  std::string records_key = "excitation.records";  ///< case key that receives the scaled record
+  int bootstrap = 500;                  ///< fragility bootstrap replicates
+  std::uint64_t seed = 1;               ///< bootstrap seed
 };
 
 /// Which derailments count. An entry is `any`, a criterion name as reported by the solver
@@ -60,6 +87,9 @@ struct Study {
   bool stop_at_derailment = true;           ///< end each run at the first derailment
   std::string stop_at_derailment_key;       ///< if not empty, also forwarded as this case key
   bool save_timeseries = false;             ///< keep timeseries.csv + summary.json of every run
+  /// A suite study (key `suite`): tasks are (case, record), each run at every level; no
+  /// frequencies, no amplitude search.
+  std::optional<Suite> suite;
 };
 
 /// The schema of a study file (root table).
@@ -87,6 +117,13 @@ double run_end_time_s(const Study& s, double frequency_hz);
 /// The complete override list of one run, in application order.
 std::vector<std::string> run_overrides(const Study& s, const ExcitationCase& c, double frequency_hz,
                                        double amplitude_mm);
+
+/// Suite: the factor on the record of `c` that brings its measure to `level`.
+double suite_scale(const Study& s, const ExcitationCase& c, double level);
+
+/// Suite: the complete override list of one run of `c` at `level` (the study's and the case's
+/// overrides, the scaled record, the end time start_s + the record's end + free_s).
+std::vector<std::string> suite_run_overrides(const Study& s, const ExcitationCase& c, double level);
 
 /// True if the derailment stop is passed to the solver: stop_at_derailment with criteria `any`
 /// (with a subset of criteria, stopping at another criterion could hide a counted one later).

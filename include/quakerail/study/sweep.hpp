@@ -87,6 +87,11 @@ bool mpi_available();
 /// (`is_root` says which). Throws std::logic_error if built without MPI.
 SweepReport run_sweep_mpi(const Study& s, const SweepOptions& opt, bool* is_root);
 
+/// Suite: suite.csv (case, record, im, im_value, scale, outcome per run), fragility.csv
+/// (case, im, im_value, runs, derailed, probability), fragility_fit.json (median, beta and their
+/// bootstrap intervals per case) and fragility_band.csv (the curve and its band) in out_dir.
+void write_suite_outputs(const std::string& out_dir, const Study& s, const std::vector<TaskLimit>& limits);
+
 /// limits.csv text (fixed formatting, byte-identical for equal results).
 std::string limits_csv(const std::vector<TaskLimit>& limits);
 
