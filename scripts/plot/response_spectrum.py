@@ -51,14 +51,14 @@ def main():
     if not spectra:
         sys.exit(f"{a.spectra_csv}: no spectral values")
     fig, axes = plt.subplots(1, 3, figsize=(12.8, 4.0))
-    for z, rows in sorted(spectra.items()):
+    for i, (z, rows) in enumerate(sorted(spectra.items())):
         t = [float(r["period_s"]) for r in rows]
-        lab = f"{100 * z:g} %"
-        axes[0].plot(t, [float(r["PSa_mps2"]) / G for r in rows], label=f"PSa {lab}")
-        axes[0].plot(t, [float(r["Sa_mps2"]) / G for r in rows], ls=":", lw=1, label=f"Sa {lab}")
-        axes[1].plot(t, [float(r["PSv_mps"]) for r in rows], label=f"PSv {lab}")
-        axes[1].plot(t, [float(r["Sv_mps"]) for r in rows], ls=":", lw=1, label=f"Sv {lab}")
-        axes[2].plot(t, [float(r["Sd_m"]) for r in rows], label=f"Sd {lab}")
+        lab, c = f"{100 * z:g} %", f"C{i}"
+        axes[0].plot(t, [float(r["PSa_mps2"]) / G for r in rows], color=c, label=f"PSa {lab}")
+        axes[0].plot(t, [float(r["Sa_mps2"]) / G for r in rows], color=c, ls=":", lw=1, label=f"Sa {lab}")
+        axes[1].plot(t, [float(r["PSv_mps"]) for r in rows], color=c, label=f"PSv {lab}")
+        axes[1].plot(t, [float(r["Sv_mps"]) for r in rows], color=c, ls=":", lw=1, label=f"Sv {lab}")
+        axes[2].plot(t, [float(r["Sd_m"]) for r in rows], color=c, label=f"Sd {lab}")
     if a.target:
         tgt = read_target(a.target)
         axes[0].plot([x for x, _ in tgt], [y for _, y in tgt], "k--", lw=1.5, label="target")

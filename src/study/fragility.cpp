@@ -115,6 +115,18 @@ LognormalFit fit_lognormal_mle(const std::vector<FragilityLevel>& levels) {
   fit.median = std::exp(x[0]);
   fit.beta = std::exp(std::clamp(x[1], lo, hi));
   fit.log_likelihood = -f(x);
+
+  // Separation: all-safe levels, at most one mixed level, then all-derailed levels.
+  int mixed = 0;
+  bool seen_derailed = false, seen_safe_after = false;
+  for (const FragilityLevel& l : levels) {
+    if (l.runs == 0) continue;
+    const bool any = l.derailed > 0, all = l.derailed == l.runs;
+    if (any && !all) ++mixed;
+    if (seen_derailed && l.derailed < l.runs) seen_safe_after = true;
+    if (any) seen_derailed = true;
+  }
+  fit.separated = mixed <= 1 && !seen_safe_after;
   return fit;
 }
 

@@ -233,13 +233,12 @@ Study build(const io::Document& doc, const std::string& base_dir) {
   } else {
     for (const char* k : {"frequencies_hz", "amplitude"})
       if (!root.has(k)) is.list.push_back(root.issue(k, "required (or give `suite` for a suite of records)"));
-    if (!is.list.empty()) throw InputError(is.list);
-    s.frequencies_hz = read_frequencies(root.raw("frequencies_hz"), is);
+    if (root.has("frequencies_hz")) s.frequencies_hz = read_frequencies(root.raw("frequencies_hz"), is);
   }
 
   // Amplitude grid and search.
   const io::View a = root.map("amplitude");
-  if (!s.suite) {
+  if (!s.suite && root.has("amplitude")) {
     s.amplitude.from_mm = a.number("from_mm");
     s.amplitude.to_mm = a.number("to_mm");
     s.amplitude.resolution_mm = a.number("resolution_mm");

@@ -76,3 +76,18 @@ quakerail_cli_exits(vtk_dt_zero 2 "--vtk-dt: must be > 0 s, got 0" run ${cases}/
 quakerail_cli_exits(plot_missing_folder 2 "/nonexistent_results: error: results folder not found" plot /nonexistent_results)
 quakerail_cli_exits(output_dt_longer_than_run 2 "time.output_dt_s: the output interval.*time.end_s" check
                     ${cases}/two_body_stopper_damper.yaml --set time.end_s=0.5 --set time.output_dt_s=1)
+
+# Intensity measures and synthetic records on the command line.
+set(ground_motions ${PROJECT_SOURCE_DIR}/cases/data/ground_motions)
+add_test(NAME cli.motion_elcentro COMMAND quakerail motion ${ground_motions}/elcentro1940_NS_chopra_g_dt0.02.csv)
+set_tests_properties(cli.motion_elcentro PROPERTIES PASS_REGULAR_EXPRESSION "PGA +-3\\.12[0-9]+ m/s\\^2 \\(-0\\.318[78] g\\)")
+add_test(NAME cli.synth_reproducible_and_read_back COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:quakerail>
+         -DTARGET=${ground_motions}/synthetic/target_broadband.csv -DOUT=${CMAKE_CURRENT_BINARY_DIR}/synth
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/synth_motion.cmake)
+quakerail_cli_exits(motion_bad_damping 2 "key.*damping.*damping ratio must be in \\[0, 1\\)|damping: the damping ratio must be in \\[0, 1\\)"
+                    motion ${ground_motions}/elcentro1940_NS_chopra_g_dt0.02.csv --spectrum --damping 1.5)
+quakerail_cli_exits(motion_negative_period 2 "periods: expected 0 < from < to \\[s\\], got from -1 s"
+                    motion ${ground_motions}/elcentro1940_NS_chopra_g_dt0.02.csv --spectrum --period-from -1)
+quakerail_cli_exits(motion_missing_file 2 "/nonexistent.csv: error: cannot open" motion /nonexistent.csv)
+quakerail_cli_exits(synth_bad_target 2 "bad_target.csv:3:1: error: periods must increase strictly"
+                    synth --target ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_target.csv -o ${CMAKE_CURRENT_BINARY_DIR}/bad_synth.csv)

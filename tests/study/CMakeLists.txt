@@ -1,6 +1,7 @@
 # tests for quakerail::study
 quakerail_add_test(test_study
-  SOURCES test_limit_search.cpp test_study_file.cpp test_run_record.cpp test_sweep.cpp
+  SOURCES test_limit_search.cpp test_study_file.cpp test_run_record.cpp test_sweep.cpp test_fragility.cpp
+          test_suite_study.cpp
   LIBS quakerail_study)
 
 # The real program on the small real study (data/two_body.study.yaml).

@@ -38,6 +38,10 @@ struct LognormalFit {
   double median = 0;          ///< theta, in the unit of the measure
   double beta = 0;            ///< logarithmic standard deviation [-]
   double log_likelihood = 0;
+  /// The outcomes switch from no derailment to only derailments across at most one mixed level:
+  /// the likelihood grows as beta -> 0, so beta (and the median's position inside that step) is
+  /// not identified by the data; the fitted beta is wherever the search stopped near kMinBeta.
+  bool separated = false;
   bool ok() const { return status == "ok"; }
 };
 
