@@ -53,6 +53,9 @@ void write_file(const fs::path& p, const std::string& text) {
 
 void run_motion(const MotionArgs& a) {
   const ex::GroundMotionRecord r = read_record(a.record, a.format, a.unit);
+  const std::vector<double> periods = a.spectrum ? ex::log_periods(a.period_from, a.period_to, a.period_count) : std::vector<double>{};
+  if (a.spectrum)
+    for (double z : a.damping) ex::spectral_value(r, periods.front(), z);  // bad damping before any output
   ex::ProcessingOptions po;
   po.baseline = *ex::parse_baseline(a.baseline);
   const ex::IntensityMeasures m = ex::intensity_measures(r, po);
@@ -73,7 +76,6 @@ void run_motion(const MotionArgs& a) {
   // Spectra: a table on stdout, the CSV and figure with -o.
   std::string csv = "period_s,damping,Sd_m,Sv_mps,Sa_mps2,PSv_mps,PSa_mps2\n";
   if (a.spectrum) {
-    const auto periods = ex::log_periods(a.period_from, a.period_to, a.period_count);
     for (double z : a.damping) {
       const auto sp = ex::response_spectrum(r, periods, z);
       fmt::print("  spectrum, damping {}: T [s], Sa [g], Sv [m/s], Sd [m]\n", z);

@@ -160,29 +160,44 @@ Suite read_suite(const io::View& v, const std::string& base_dir, Issues& is) {
     rec.name = r.string("name");
     if (!plain_name(rec.name)) is.list.push_back(r.issue("name", "record names may use letters, digits, '_', '-' and '.' only"));
     if (!seen.insert(rec.name).second) is.list.push_back(r.issue("name", "duplicate record name '" + rec.name + "'"));
-    const std::filesystem::path f = r.string("file");
-    rec.file = std::filesystem::absolute(f.is_absolute() ? f : std::filesystem::path(base_dir) / f).lexically_normal().string();
-    rec.format = r.has("format") ? r.string("format") : format_of(rec.file);
-    rec.unit = r.string("unit");
-    rec.axis = r.string("axis");
-    try {
-      excitation::GroundMotionRecord g;
-      if (rec.format == "at2") {
-        g = excitation::read_peer_at2(rec.file);
-      } else {
-        const auto unit = rec.unit == "g" ? excitation::AccelerationUnit::g : excitation::AccelerationUnit::m_per_s2;
-        g = excitation::read_csv_record(rec.file, {unit, 0.0});
+    // Each component is read now: the primary's measure, every component's length.
+    auto component = [&](const io::View& c, bool primary) {
+      SuiteComponent k;
+      const std::filesystem::path f = c.string("file");
+      k.file = std::filesystem::absolute(f.is_absolute() ? f : std::filesystem::path(base_dir) / f).lexically_normal().string();
+      k.format = c.has("format") ? c.string("format") : format_of(k.file);
+      k.unit = c.string("unit");
+      k.axis = c.string("axis");
+      try {
+        excitation::GroundMotionRecord g;
+        if (k.format == "at2") {
+          g = excitation::read_peer_at2(k.file);
+        } else {
+          const auto unit = k.unit == "g" ? excitation::AccelerationUnit::g : excitation::AccelerationUnit::m_per_s2;
+          g = excitation::read_csv_record(k.file, {unit, 0.0});
+        }
+        rec.t_end_s = std::max(rec.t_end_s, g.t_end());
+        if (primary) {
+          rec.im_value = excitation::measure_value(g, *measure);
+          if (!(rec.im_value > 0))
+            is.list.push_back(c.issue("file", fmt::format("record '{}' has {} = 0, so it cannot be scaled to a level", rec.name, su.measure)));
+        }
+      } catch (const InputError& e) {
+        for (InputIssue i : e.issues()) {
+          i.message = "(suite record '" + rec.name + "' of " + c.location().file + ") " + i.message;
+          is.list.push_back(std::move(i));
+        }
       }
-      rec.im_value = excitation::measure_value(g, *measure);
-      rec.t_end_s = g.t_end();
-      if (!(rec.im_value > 0))
-        is.list.push_back(r.issue("file", fmt::format("record '{}' has {} = 0, so it cannot be scaled to a level", rec.name, su.measure)));
-    } catch (const InputError& e) {
-      for (InputIssue i : e.issues()) {
-        i.message = "(suite record '" + rec.name + "' of " + r.location().file + ") " + i.message;
-        is.list.push_back(std::move(i));
-      }
+      return k;
+    };
+    rec.primary = component(r, true);
+    std::set<std::string> axes{rec.primary.axis};
+    for (const io::View& c : r.list("also")) {
+      rec.also.push_back(component(c, false));
+      if (!axes.insert(rec.also.back().axis).second)
+        is.list.push_back(c.issue("axis", "two components of record '" + rec.name + "' drive axis " + rec.also.back().axis));
     }
+    if (rec.also.size() > 2) is.list.push_back(r.issue("also", "a record has at most three components (x, y, z)"));
     su.records.push_back(std::move(rec));
   }
   su.levels = v.numbers("levels");
@@ -323,9 +338,15 @@ std::vector<std::string> suite_run_overrides(const Study& s, const ExcitationCas
   const SuiteRecord& r = s.suite->records[static_cast<std::size_t>(c.record)];
   std::vector<std::string> o = s.overrides;
   o.insert(o.end(), c.overrides.begin(), c.overrides.end());
-  o.push_back(fmt::format("{}=[{{file: {}, format: {}, unit: {}, axis: {}, scale: {}, start_s: {}}}]", s.suite->records_key,
-                          nlohmann::json(r.file).dump(), r.format, r.unit, r.axis, format_number(suite_scale(s, c, level)),
-                          format_number(s.duration.start_s)));
+  std::string list;
+  auto add = [&](const SuiteComponent& k) {
+    list += fmt::format("{}{{file: {}, format: {}, unit: {}, axis: {}, scale: {}, start_s: {}}}", list.empty() ? "" : ", ",
+                        nlohmann::json(k.file).dump(), k.format, k.unit, k.axis, format_number(suite_scale(s, c, level)),
+                        format_number(s.duration.start_s));
+  };
+  add(r.primary);
+  for (const SuiteComponent& k : r.also) add(k);
+  o.push_back(s.suite->records_key + "=[" + list + "]");
   if (!s.duration.key.empty())
     o.push_back(s.duration.key + "=" + format_number(round9(s.duration.start_s + r.t_end_s + s.duration.free_s)));
   if (!s.duration.periods_key.empty()) o.push_back(s.duration.periods_key + "=" + format_number(s.duration.periods));

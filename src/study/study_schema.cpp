@@ -43,15 +43,27 @@ const Schema kDurationSchema{
         string("periods_key").def("\"\"").doc("case key that also receives `periods` (e.g. the sine's cycle count); empty: not set"),
     }};
 
+const Schema kSuiteComponentSchema{
+    "also",
+    "A further component of the same record, scaled by the record's factor.",
+    {
+        string("file").required().doc("record file, relative to the study file"),
+        enumeration("format", {"at2", "csv"}).doc("default from the extension (.at2 -> at2, else csv)"),
+        enumeration("unit", {"g", "mps2"}).def("g").doc("acceleration unit of a CSV file"),
+        enumeration("axis", {"x", "y", "z"}).required().doc("track-frame axis it drives (distinct from the record's)"),
+    }};
+
 const Schema kSuiteRecordSchema{
     "records",
-    "One ground-motion record of the suite (one component; its axis in the track frame).",
+    "One ground-motion record of the suite: the component whose intensity measure is scaled to the "
+    "levels (its axis in the track frame), and up to two more under `also`.",
     {
         string("name").required().doc("short name (letters, digits, '_', '-', '.'): runs are named `<case>.<name>`"),
         string("file").required().doc("record file, relative to the study file (PEER .AT2 or two-column CSV, e.g. from `quakerail synth`)"),
         enumeration("format", {"at2", "csv"}).doc("default from the extension (.at2 -> at2, else csv)"),
         enumeration("unit", {"g", "mps2"}).def("g").doc("acceleration unit of a CSV file"),
         enumeration("axis", {"x", "y", "z"}).def("y").doc("track-frame axis the record drives"),
+        map_list("also", &kSuiteComponentSchema).doc("up to two further components of the record (e.g. the vertical), scaled by the same factor"),
     }};
 
 const Schema kSuiteSchema{

@@ -86,7 +86,7 @@ add_test(NAME cli.synth_reproducible_and_read_back COMMAND ${CMAKE_COMMAND} -DEX
          -P ${CMAKE_CURRENT_SOURCE_DIR}/synth_motion.cmake)
 quakerail_cli_exits(motion_bad_damping 2 "key.*damping.*damping ratio must be in \\[0, 1\\)|damping: the damping ratio must be in \\[0, 1\\)"
                     motion ${ground_motions}/elcentro1940_NS_chopra_g_dt0.02.csv --spectrum --damping 1.5)
-quakerail_cli_exits(motion_negative_period 2 "periods: expected 0 < from < to \\[s\\], got from -1 s"
+quakerail_cli_exits(motion_negative_period 2 "periods: expected 0 < from < to \\[s\\].*got from -1 s"
                     motion ${ground_motions}/elcentro1940_NS_chopra_g_dt0.02.csv --spectrum --period-from -1)
 quakerail_cli_exits(motion_missing_file 2 "/nonexistent.csv: error: cannot open" motion /nonexistent.csv)
 quakerail_cli_exits(synth_bad_target 2 "bad_target.csv:3:1: error: periods must increase strictly"

@@ -39,7 +39,7 @@ double csv_pga(const std::string& file) {
 const char* kSuite = R"(base_case: ../../../cases/single_car_elcentro.yaml
 suite:
   records:
-    - {name: a, file: suite/rec_a.csv}
+    - {name: a, file: suite/rec_a.csv, also: [{file: suite/rec_b.csv, axis: z}]}
     - {name: b, file: suite/rec_b.csv, axis: z}
   measure: pga
   levels: [6, 2]
@@ -64,6 +64,8 @@ TEST(SuiteStudy, CasesLevelsScalesAndOverrides) {
   ASSERT_EQ(o.size(), 3u);
   EXPECT_EQ(o[0], "vehicle.mass_kg=1");
   EXPECT_EQ(o[1].rfind("excitation.records=[{file: \"" + a + "\", format: csv, unit: g, axis: y, scale: ", 0), 0u) << o[1];
+  const std::string b = std::filesystem::absolute(kData + "/suite/rec_b.csv").lexically_normal().string();
+  EXPECT_NE(o[1].find("start_s: 1}, {file: \"" + b + "\", format: csv, unit: g, axis: z, scale: "), std::string::npos) << o[1];
   EXPECT_NE(o[1].find("start_s: 1}]"), std::string::npos) << o[1];
   EXPECT_EQ(o[2], "time.end_s=2.7");  // start 1 + last sample 1.2 s + free 0.5
 }
@@ -79,6 +81,8 @@ TEST(SuiteStudy, BadSuitesNameTheKey) {
   EXPECT_NE(errors(base).find("frequencies_hz: required (or give `suite`"), std::string::npos);
   EXPECT_NE(errors(base + "suite: {records: [{name: a, file: suite/rec_a.csv}, {name: a, file: suite/rec_b.csv}], levels: [1]}\n")
                 .find("suite.records[1].name: duplicate name 'a'"), std::string::npos);
+  EXPECT_NE(errors(base + "suite: {records: [{name: a, file: suite/rec_a.csv, also: [{file: suite/rec_b.csv, axis: y}]}], levels: [1]}\n")
+                .find("two components of record 'a' drive axis y"), std::string::npos);
   EXPECT_NE(errors(base + "suite: {records: [{name: a, file: suite/rec_a.csv}], levels: [1], measure: pgx}\n")
                 .find("suite.measure"), std::string::npos);
 }

@@ -27,15 +27,22 @@ struct ExcitationCase {
   int record = -1;     ///< suite: index into Suite::records
 };
 
-/// One ground-motion record of a suite (a CSV or AT2 component driving one axis).
-struct SuiteRecord {
-  std::string name;
+/// One component of a record: a CSV or AT2 file driving one axis of the track frame.
+struct SuiteComponent {
   std::string file;          ///< absolute path
   std::string format;        ///< "at2" or "csv"
   std::string unit = "g";    ///< CSV acceleration unit: "g" or "mps2"
   std::string axis = "y";
-  double im_value = 0;       ///< the record's intensity measure as given (unit of Suite::measure)
-  double t_end_s = 0;        ///< time of its last sample [s]
+};
+
+/// One ground-motion record of a suite: the component whose measure is scaled to the levels, and
+/// up to two more (e.g. the vertical) scaled by the same factor.
+struct SuiteRecord {
+  std::string name;
+  SuiteComponent primary;
+  std::vector<SuiteComponent> also;
+  double im_value = 0;       ///< the primary component's intensity measure (unit of Suite::measure)
+  double t_end_s = 0;        ///< time of the last sample of any component [s]
 };
 
 /// A suite of records, each scaled to every level of one intensity measure (multiple stripes).

@@ -1,6 +1,6 @@
 # Small real suite for the tests: the single car under two 1.2-s synthetic records
-# (suite/rec_a.csv, rec_b.csv, from `quakerail synth`, seeds 11 and 12), each scaled to two PGA
-# levels: 4 runs of 1.4 s simulated time. Checks that -j, MPI, resume and shards give identical
+# (suite/rec_a.csv, rec_b.csv, from `quakerail synth`, seeds 11 and 12; b with a as its vertical
+# component), each scaled to two PGA levels: 4 runs of 1.4 s simulated time. Checks that -j, MPI, resume and shards give identical
 # fragility outputs, not the physics.
 study:
   name: suite_test
@@ -10,7 +10,7 @@ overrides: ["time.output_dt_s=0.1"]
 suite:
   records:
     - {name: a, file: suite/rec_a.csv}
-    - {name: b, file: suite/rec_b.csv}
+    - {name: b, file: suite/rec_b.csv, also: [{file: suite/rec_a.csv, axis: z}]}
   measure: pga
   levels: [3, 8]
   bootstrap: 50
