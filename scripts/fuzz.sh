@@ -20,7 +20,8 @@ cmake -S . -B build-fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYP
 cmake --build build-fuzz -j "$(nproc)" --target "${targets[@]}"
 
 # Seeds: every case file; profiles and records with the byte that picks the reader in front
-# (fuzz_profile: 0 wheel, 1 rail, 2 track side; fuzz_ground_motion: 0 AT2, 1 CSV g, 2 CSV m/s^2).
+# (fuzz_profile: 0 wheel, 1 rail, 2 track side; fuzz_ground_motion: 0 AT2, 1 CSV g, 2 CSV m/s^2,
+# 3 target spectrum).
 work="$(mktemp -d /tmp/quakerail-fuzz.XXXXXX)"
 trap 'rm -rf "$work"' EXIT
 seed() {  # seed TARGET PREFIX_BYTE FILE
@@ -43,6 +44,8 @@ while IFS= read -r f; do
   esac
 done < <(find "${refs[@]}" tests/contact/data tests/excitation/data -type f)
 seed fuzz_profile 02 tests/contact/data/bad_loop_guard.dat
+seed fuzz_ground_motion 03 cases/data/ground_motions/synthetic/target_broadband.csv
+seed fuzz_ground_motion 03 tests/study/data/suite/target.csv
 
 # Dictionary of the case targets: every case-file key (docs/case_file.md) and enum value.
 dict="$work/case_keys.dict"

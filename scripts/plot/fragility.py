@@ -53,7 +53,7 @@ def main():
                             color=color, alpha=0.2, lw=0, label="95 % bootstrap band")
             ax.plot(x, [float(r["probability_fit"]) for r in b], color=color,
                     label=f"lognormal: median {c['median']:.3g}, $\\beta$ {c['beta']:.2f}"
-                          + (" (not identified: separated outcomes)" if c.get("separated") else ""))
+                          + (" ($\\beta$ not identified: separated outcomes)" if c.get("separated") else ""))
         elif c:
             ax.text(0.02, 0.95 - 0.06 * i, f"{name}: {c.get('message', c.get('status'))}", transform=ax.transAxes,
                     fontsize=8, color=color)

@@ -125,10 +125,11 @@ void run_synth(const SynthArgs& a) {
     const fs::path file = a.count == 1 ? fs::path(a.out) : fs::path(a.out) / fmt::format("synthetic_seed{}.csv", o.seed);
     if (file.has_parent_path()) fs::create_directories(file.parent_path());
     write_file(file, ex::synthetic_record_csv(s.record));
-    fmt::print("{}: seed {}, {} samples, PGA {:.4f} g, spectrum within {:.1f} % of the target over {}-{} s after {} iterations{}\n",
+    fmt::print("{}: seed {}, {} samples, PGA {:.4f} g, spectrum within {:.1f} % of the target over {}-{} s "
+               "(realisation {}, {} iterations){}\n",
                file.string(), o.seed, s.record.size(), std::abs(ex::peak_acceleration(s.record).value) / ex::kStandardGravity,
-               100 * s.max_error, target.period_s.front(), target.period_s.back(), s.iterations,
-               s.max_error > o.tolerance ? " (tolerance not reached: more --iterations or a longer --duration)" : "");
+               100 * s.max_error, target.period_s.front(), target.period_s.back(), s.attempts, s.iterations,
+               s.max_error > o.tolerance ? " (tolerance not reached: more --attempts, --iterations or a longer --duration)" : "");
   }
 }
 
@@ -168,6 +169,7 @@ void add_synth_command(CLI::App& app) {
   cmd->add_option("--decay", a->o.decay_per_s, "envelope: decay rate after the strong phase [1/s]")->capture_default_str();
   cmd->add_option("--iterations", a->o.iterations, "largest number of matching iterations")->capture_default_str();
   cmd->add_option("--tolerance", a->o.tolerance, "matching tolerance, max |Sa/target - 1|")->capture_default_str();
+  cmd->add_option("--attempts", a->o.attempts, "realisations tried until one meets the tolerance")->capture_default_str();
   cmd->callback([a] { run_synth(*a); });
 }
 

@@ -55,8 +55,8 @@ void print_fragility_summary(const study::Study& s, const study::SweepReport& re
   if (j.is_discarded() || !j.contains("cases")) return;
   for (const auto& [name, c] : j["cases"].items()) {
     if (c.value("status", "") == "ok" && c.value("separated", false))
-      fmt::print("  {}: median about {:.4g} {} [{:.4g}, {:.4g}]; {} ({} of {} runs derailed)\n", name, c["median"].get<double>(),
-                 s.suite->unit, c["median_interval"][0].get<double>(), c["median_interval"][1].get<double>(),
+      fmt::print("  {}: median between {:.4g} and {:.4g} {}; {} ({} of {} runs derailed)\n", name,
+                 c["median_bracket"][0].get<double>(), c["median_bracket"][1].get<double>(), s.suite->unit,
                  c["message"].get<std::string>(), c["derailed"].get<int>(), c["runs"].get<int>());
     else if (c.value("status", "") == "ok")
       fmt::print("  {}: median {:.4g} {} [{:.4g}, {:.4g}], beta {:.3g} [{:.3g}, {:.3g}] ({} of {} runs derailed)\n", name,

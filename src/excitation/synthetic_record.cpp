@@ -51,6 +51,7 @@ void check_options(const TargetSpectrum& target, const SyntheticOptions& o) {
   if (!(o.decay_per_s >= 0) || !std::isfinite(o.decay_per_s))
     bad_option("decay", fmt::format("must be >= 0 1/s, got {}", o.decay_per_s));
   if (o.iterations < 0 || o.iterations > 200) bad_option("iterations", fmt::format("must be in 0..200, got {}", o.iterations));
+  if (o.attempts < 1 || o.attempts > 100) bad_option("attempts", fmt::format("must be in 1..100, got {}", o.attempts));
   if (!(o.tolerance > 0)) bad_option("tolerance", fmt::format("must be > 0 (a fraction), got {}", o.tolerance));
   if (o.matching_periods < 2 || o.matching_periods > 500)
     bad_option("matching_periods", fmt::format("must be in 2..500, got {}", o.matching_periods));
@@ -124,16 +125,15 @@ TargetSpectrum read_target_spectrum(const std::filesystem::path& file, double da
   return parse_target_spectrum(detail::read_text_file(file), file.string(), damping);
 }
 
-SyntheticRecord generate_synthetic_record(const TargetSpectrum& target, const SyntheticOptions& o) {
-  check_options(target, o);
+// One realisation: phases from `rng`, then the matching iterations; the best iterate.
+static SyntheticRecord match_one(const TargetSpectrum& target, const SyntheticOptions& o, std::mt19937_64& rng) {
   const double zeta = target.damping;
   const std::size_t n = static_cast<std::size_t>(std::llround(o.duration_s / o.dt)) + 1;
 
-  // Sinusoids f_k = k / D up to 0.4 / dt, random phases from the seeded Mersenne twister.
+  // Sinusoids f_k = k / D up to 0.4 / dt with random phases.
   const double d = static_cast<double>(n - 1) * o.dt;
   const double dw = 2 * std::numbers::pi / d;
   const std::size_t nk = static_cast<std::size_t>(std::floor(0.4 / o.dt * d));
-  std::mt19937_64 rng(o.seed);
   std::vector<double> w(nk), phase(nk), amp(nk);
   for (std::size_t k = 0; k < nk; ++k) {
     w[k] = dw * static_cast<double>(k + 1);
@@ -155,8 +155,7 @@ SyntheticRecord generate_synthetic_record(const TargetSpectrum& target, const Sy
   std::vector<double> ratio(tm.size());
   SyntheticRecord best;
   for (int it = 0;; ++it) {
-    // Synthesis, envelope, baseline correction.
-    // (each sinusoid advanced by a rotation per step: sin and cos of w t + phase)
+    // Synthesis (each sinusoid advanced by a rotation per step), envelope, baseline correction.
     std::vector<double> a(n, 0.0);
     for (std::size_t k = 0; k < nk; ++k) {
       const double cs = std::cos(w[k] * o.dt), sn = std::sin(w[k] * o.dt);
@@ -187,6 +186,20 @@ SyntheticRecord generate_synthetic_record(const TargetSpectrum& target, const Sy
     for (std::size_t k = 0; k < nk; ++k) amp[k] *= interp_log(tm, ratio, 2 * std::numbers::pi / w[k]);
   }
   best.iterations = out.iterations;
+  return best;
+}
+
+SyntheticRecord generate_synthetic_record(const TargetSpectrum& target, const SyntheticOptions& o) {
+  check_options(target, o);
+  // Realisations from one stream seeded by `seed`, until one meets the tolerance (or the best).
+  std::mt19937_64 rng(o.seed);
+  SyntheticRecord best;
+  for (int attempt = 1; attempt <= o.attempts; ++attempt) {
+    SyntheticRecord r = match_one(target, o, rng);
+    r.attempts = attempt;
+    if (attempt == 1 || r.max_error < best.max_error) best = std::move(r);
+    if (best.max_error <= o.tolerance) break;
+  }
   return best;
 }
 

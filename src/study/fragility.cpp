@@ -127,6 +127,12 @@ LognormalFit fit_lognormal_mle(const std::vector<FragilityLevel>& levels) {
     if (any) seen_derailed = true;
   }
   fit.separated = mixed <= 1 && !seen_safe_after;
+  if (fit.separated) {
+    for (const FragilityLevel& l : levels) {
+      if (l.runs > 0 && l.derailed == 0) fit.bracket_lo = l.im;
+      if (l.runs > 0 && l.derailed == l.runs && fit.bracket_hi == 0) fit.bracket_hi = l.im;
+    }
+  }
   return fit;
 }
 

@@ -79,6 +79,7 @@ void write_suite_outputs(const std::string& out_dir, const Study& s, const std::
       c["bootstrap_fitted"] = r.bootstrap_fitted;
       c["beta_at_bound"] = r.fit.beta <= kMinBeta * 1.0001 || r.fit.beta >= kMaxBeta * 0.9999;
       c["separated"] = r.fit.separated;
+      if (r.fit.separated) c["median_bracket"] = {r.fit.bracket_lo, r.fit.bracket_hi};
       if (r.fit.separated)
         c["message"] = "the outcomes switch from no derailment to only derailments within one level step: beta is not "
                        "identified (the likelihood grows as beta -> 0); add records or levels between";

@@ -43,7 +43,7 @@ TEST(excitation_Synthetic, SuiteMeanWithinTenPercent) {
   const int n = 4;
   for (int k = 0; k < n; ++k) {
     const SyntheticRecord s = generate_synthetic_record(target, options(100 + k));
-    EXPECT_LE(s.max_error, 0.15) << "seed " << 100 + k;  // each record: best iterate within 15 %
+    EXPECT_LE(s.max_error, 0.10) << "seed " << 100 + k;
     for (std::size_t j = 0; j < periods.size(); ++j) mean[j] += spectral_value(s.record, periods[j], 0.05).sa / n;
   }
   for (std::size_t j = 0; j < periods.size(); ++j) EXPECT_NEAR(mean[j] / target.at(periods[j]), 1, 0.10) << periods[j];
@@ -88,6 +88,9 @@ TEST(excitation_Synthetic, BadTargetsAndOptions) {
   EXPECT_THROW(generate_synthetic_record(target, o), InputError);
   o = options(1);
   o.strong_end_s = 100;
+  EXPECT_THROW(generate_synthetic_record(target, o), InputError);
+  o = options(1);
+  o.attempts = 0;
   EXPECT_THROW(generate_synthetic_record(target, o), InputError);
 }
 

@@ -92,6 +92,14 @@ TEST(Fragility, SeparatedOutcomesAreFlagged) {
   ASSERT_TRUE(f.ok());
   EXPECT_TRUE(f.separated);
   EXPECT_LT(f.beta, 0.1);
+  EXPECT_EQ(f.bracket_lo, 8);
+  EXPECT_EQ(f.bracket_hi, 16);
+  const LognormalFit g = fit_lognormal_mle({{8, 3, 0}, {12, 3, 0}, {16, 3, 3}});
+  EXPECT_TRUE(g.separated);
+  EXPECT_EQ(g.bracket_lo, 12);
+  EXPECT_EQ(g.bracket_hi, 16);
+  EXPECT_GT(g.median, 12);
+  EXPECT_LT(g.median, 16);
   EXPECT_FALSE(fit_lognormal_mle({{1.0, 10, 2}, {3.0, 10, 7}}).separated);
   EXPECT_FALSE(fit_lognormal_mle({{1.0, 10, 0}, {2.0, 10, 3}, {3.0, 10, 7}, {4.0, 10, 10}}).separated);
 }

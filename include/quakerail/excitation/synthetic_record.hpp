@@ -8,8 +8,10 @@
 // record_processing.hpp (quadratic) is applied to every iterate, and the Fourier amplitudes are
 // corrected iteratively by the ratio target Sa / computed Sa at each sinusoid's period until the
 // 5 %-damped (or the target's damping) spectrum is within the tolerance over the target's period
-// range. Reproducible: the phases come from std::mt19937_64 (whose sequence the C++ standard
-// fixes) seeded by `seed`, so the same options give byte-identical records.
+// range. A realisation whose iterations stall above the tolerance is replaced by the next one
+// (new phases drawn from the same stream), up to `attempts`; the best is returned. Reproducible:
+// the phases come from std::mt19937_64 (whose sequence the C++ standard fixes) seeded by `seed`,
+// so the same options give byte-identical records.
 #pragma once
 
 #include <cstdint>
@@ -51,6 +53,7 @@ struct SyntheticOptions {
   int iterations = 50;         ///< largest number of spectral-matching corrections
   double tolerance = 0.10;     ///< stop when |Sa / target - 1| <= tolerance at every matching period
   int matching_periods = 40;   ///< log-spaced periods over the target's range where the spectrum is matched
+  int attempts = 5;            ///< realisations (phase sets, drawn in turn from the seeded stream) tried until one meets the tolerance
 };
 
 struct SyntheticRecord {
@@ -59,10 +62,12 @@ struct SyntheticRecord {
   std::vector<double> target_sa_mps2;   ///< the target there
   double max_error = 0;                 ///< max |Sa / target - 1| over the matching periods
   int iterations = 0;                   ///< corrections applied (the best iterate is returned)
+  int attempts = 1;                     ///< realisation returned (1 = the seed's first phase set)
 };
 
 /// Generates one record. Throws InputError (key and range) for options out of range: dt > 0,
-/// duration >= 10 dt, 0 <= t1 <= t2 <= duration, c >= 0, iterations in 0..200, tolerance > 0,
+/// duration >= 10 dt, 0 <= t1 <= t2 <= duration, c >= 0, iterations in 0..200, attempts in
+/// 1..100, tolerance > 0,
 /// matching periods in 2..500, and a target whose periods reach below 2 dt (the record cannot
 /// carry that frequency).
 SyntheticRecord generate_synthetic_record(const TargetSpectrum& target, const SyntheticOptions& options);

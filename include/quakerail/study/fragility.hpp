@@ -42,6 +42,9 @@ struct LognormalFit {
   /// the likelihood grows as beta -> 0, so beta (and the median's position inside that step) is
   /// not identified by the data; the fitted beta is wherever the search stopped near kMinBeta.
   bool separated = false;
+  /// With `separated`: the highest level where nothing derailed and the lowest where everything
+  /// did; the median lies between them, all the data say (0 where there is no such level).
+  double bracket_lo = 0, bracket_hi = 0;
   bool ok() const { return status == "ok"; }
 };
 
