@@ -43,7 +43,7 @@ void write_suite_outputs(const std::string& out_dir, const Study& s, const std::
     const auto it = std::find_if(s.cases.begin(), s.cases.end(), [&](const ExcitationCase& c) { return c.name == l.case_name; });
     if (it == s.cases.end()) continue;
     const std::string& record = su.records[static_cast<std::size_t>(it->record)].name;
-    obs[it->group];
+    obs[it->group];  // every case gets a row in fragility_fit.json, even without known outcomes
     if (!l.complete) ++incomplete[it->group];
     for (const Evaluation& e : l.result.evaluations) {
       runs += fmt::format("{},{},{},{},{},{}\n", it->group, record, su.measure, format_number(e.amplitude_mm),

@@ -35,6 +35,9 @@ set_tests_properties(cli.study_fig09_parses PROPERTIES PASS_REGULAR_EXPRESSION "
 add_test(NAME cli.study_fig13_parses COMMAND quakerail sweep ${cases}/studies/fig13_three_car.yaml
          -o ${CMAKE_CURRENT_BINARY_DIR}/fig13 --limits-only -q)
 set_tests_properties(cli.study_fig13_parses PROPERTIES PASS_REGULAR_EXPRESSION "fig13_three_car: 64 tasks")
+add_test(NAME cli.study_fragility_demo_parses COMMAND quakerail sweep ${cases}/studies/fragility_demo_single_car.yaml
+         -o ${CMAKE_CURRENT_BINARY_DIR}/fragility_demo --limits-only -q)
+set_tests_properties(cli.study_fragility_demo_parses PROPERTIES PASS_REGULAR_EXPRESSION "fragility_demo_single_car: 3 tasks \\(3 records x 3 levels of pga\\)")
 add_test(NAME cli.vtk_single_car_opens_in_vtk COMMAND ${CMAKE_COMMAND} -E env
          sh -c "$<TARGET_FILE:quakerail> run ${cases}/single_car_sine_2Hz.yaml -o ${CMAKE_CURRENT_BINARY_DIR}/vtk_car --force --set time.end_s=0.3 --vtk --vtk-dt 0.1 && /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/read_vtk.py ${CMAKE_CURRENT_BINARY_DIR}/vtk_car/vtk/animation.pvd 16")
 # Rejected inputs: exit code 2 and the message (file:line), never an abort (expect_rejected.cmake).
