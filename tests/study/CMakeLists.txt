@@ -49,7 +49,7 @@ add_test(NAME study.bad_study_exit_code
          COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:quakerail> -DSTUDY=${study_data}/bad_key.study.yaml
                  -DOUT=${study_out}/bad -DEXPECT=2 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
 
-# A suite of records (data/suite.study.yaml, 4 runs of the single car): -j 1, -j 2, MPI, resume
+# A suite of records (data/suite.study.yaml, 2 runs of the single car): -j 1, -j 2, MPI, resume
 # and shards give byte-identical suite.csv, fragility.csv and fragility_fit.json.
 add_test(NAME study.suite_identical_across_workers_resume_shards
          COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:quakerail> -DSTUDY=${study_data}/suite.study.yaml
