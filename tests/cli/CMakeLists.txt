@@ -35,6 +35,9 @@ set_tests_properties(cli.study_fig09_parses PROPERTIES PASS_REGULAR_EXPRESSION "
 add_test(NAME cli.study_fig13_parses COMMAND quakerail sweep ${cases}/studies/fig13_three_car.yaml
          -o ${CMAKE_CURRENT_BINARY_DIR}/fig13 --limits-only -q)
 set_tests_properties(cli.study_fig13_parses PROPERTIES PASS_REGULAR_EXPRESSION "fig13_three_car: 64 tasks")
+add_test(NAME cli.study_fragility_demo_parses COMMAND quakerail sweep ${cases}/studies/fragility_demo_single_car.yaml
+         -o ${CMAKE_CURRENT_BINARY_DIR}/fragility_demo --limits-only -q)
+set_tests_properties(cli.study_fragility_demo_parses PROPERTIES PASS_REGULAR_EXPRESSION "fragility_demo_single_car: 3 tasks \\(3 records x 3 levels of pga\\)")
 add_test(NAME cli.vtk_single_car_opens_in_vtk COMMAND ${CMAKE_COMMAND} -E env
          sh -c "$<TARGET_FILE:quakerail> run ${cases}/single_car_sine_2Hz.yaml -o ${CMAKE_CURRENT_BINARY_DIR}/vtk_car --force --set time.end_s=0.3 --vtk --vtk-dt 0.1 && /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/read_vtk.py ${CMAKE_CURRENT_BINARY_DIR}/vtk_car/vtk/animation.pvd 16")
 # Rejected inputs: exit code 2 and the message (file:line), never an abort (expect_rejected.cmake).
@@ -76,3 +79,18 @@ quakerail_cli_exits(vtk_dt_zero 2 "--vtk-dt: must be > 0 s, got 0" run ${cases}/
 quakerail_cli_exits(plot_missing_folder 2 "/nonexistent_results: error: results folder not found" plot /nonexistent_results)
 quakerail_cli_exits(output_dt_longer_than_run 2 "time.output_dt_s: the output interval.*time.end_s" check
                     ${cases}/two_body_stopper_damper.yaml --set time.end_s=0.5 --set time.output_dt_s=1)
+
+# Intensity measures and synthetic records on the command line.
+set(ground_motions ${PROJECT_SOURCE_DIR}/cases/data/ground_motions)
+add_test(NAME cli.motion_elcentro COMMAND quakerail motion ${ground_motions}/elcentro1940_NS_chopra_g_dt0.02.csv)
+set_tests_properties(cli.motion_elcentro PROPERTIES PASS_REGULAR_EXPRESSION "PGA +-3\\.12[0-9]+ m/s\\^2 \\(-0\\.318[78] g\\)")
+add_test(NAME cli.synth_reproducible_and_read_back COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:quakerail>
+         -DTARGET=${ground_motions}/synthetic/target_broadband.csv -DOUT=${CMAKE_CURRENT_BINARY_DIR}/synth
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/synth_motion.cmake)
+quakerail_cli_exits(motion_bad_damping 2 "key.*damping.*damping ratio must be in \\[0, 1\\)|damping: the damping ratio must be in \\[0, 1\\)"
+                    motion ${ground_motions}/elcentro1940_NS_chopra_g_dt0.02.csv --spectrum --damping 1.5)
+quakerail_cli_exits(motion_negative_period 2 "periods: expected 0 < from < to \\[s\\].*got from -1 s"
+                    motion ${ground_motions}/elcentro1940_NS_chopra_g_dt0.02.csv --spectrum --period-from -1)
+quakerail_cli_exits(motion_missing_file 2 "/nonexistent.csv: error: cannot open" motion /nonexistent.csv)
+quakerail_cli_exits(synth_bad_target 2 "bad_target.csv:3:1: error: periods must increase strictly"
+                    synth --target ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_target.csv -o ${CMAKE_CURRENT_BINARY_DIR}/bad_synth.csv)
