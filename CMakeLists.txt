@@ -38,6 +38,7 @@ find_package(fmt 9 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(OpenSSL 3 REQUIRED COMPONENTS Crypto)  # SHA-256 of the input files (provenance)
+find_package(assimp 5.2 REQUIRED)  # vehicle parts from STL/OBJ mesh files
 
 # Compiler warnings for every project target.
 add_library(quakerail_warnings INTERFACE)

@@ -9,7 +9,7 @@ packages=(
   build-essential cmake ninja-build pkg-config
   libsundials-dev libeigen3-dev libsuitesparse-dev libembree-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libyaml-cpp-dev libcli11-dev libfmt-dev nlohmann-json3-dev libtbb-dev libssl-dev
+  libyaml-cpp-dev libcli11-dev libfmt-dev nlohmann-json3-dev libtbb-dev libssl-dev libassimp-dev
   libopenmpi-dev openmpi-bin
   python3-matplotlib python3-numpy python3-vtk9
   clang libclang-rt-14-dev

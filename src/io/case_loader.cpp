@@ -12,6 +12,7 @@
 #include "quakerail/railway/train.hpp"
 
 #include "quakerail/io/case_file.hpp"
+#include "parts_input.hpp"
 
 namespace quakerail::io {
 
@@ -248,6 +249,14 @@ bool build_railway(const View& root, const std::string& case_dir, Case& c, Check
   if (vp.enabled && vp.parapet_inner_y_m > track.structure_left_edge_y_m + 1e-9)
     chk.add(vv.issue("parapet_inner_y_m", "the parapet must stand within the modelled structure (track.structure_left_edge_y_m = " +
                                               std::to_string(track.structure_left_edge_y_m) + " m)"));
+  // The wheel strips' slab top is the viaduct slab's unless the case sets it.
+  if (vp.enabled && !cv.has("slab_half_width_m")) cp.slab_half_width_m = 0.5 * vp.slab_width_m;
+  const View pv = root.map("parts");
+  railway::UserParts user;
+  if (root.has("parts") && !vp.enabled)
+    chk.add(root.issue("parts", "case-file parts need the part contact: viaduct.enabled is false"));
+  else if (vp.enabled)
+    user = read_parts(pv, case_dir, railway::structure_half_length_m(vehicle), chk.issues);
   if (!chk.issues.empty()) return true;
   std::shared_ptr<const railway::ContactSetup> setup;
   try {
@@ -273,11 +282,13 @@ bool build_railway(const View& root, const std::string& case_dir, Case& c, Check
   std::shared_ptr<const railway::PartSetup> parts;
   if (vp.enabled) {
     try {
-      parts = railway::build_part_setup(vp, railway::VehiclePartDimensions{}, *setup, track, vehicle);
+      parts = railway::build_part_setup(vp, railway::VehiclePartDimensions{}, *setup, track, vehicle, std::move(user));
     } catch (const std::invalid_argument& e) {
-      chk.add(root.issue("viaduct", std::string("the cross-section could not be built: ") + e.what()));
+      chk.add(root.issue(root.has("parts") ? "parts" : "viaduct", std::string("the parts could not be built: ") + e.what()));
       return true;
     }
+    check_part_materials(pv, *parts, chk.issues);
+    if (!chk.issues.empty()) return true;
   }
 
   // Cars from the front (car 1 at X = 0) backwards.
@@ -346,7 +357,11 @@ Case build_case(const Document& doc) {
   for (const auto& b : c.model.bodies) dynamic += b.kind != model::BodyKind::Prescribed;
   if (dynamic == 0 && chk.issues.empty()) chk.add(root.issue("bodies", "at least one body must be free or a wheelset"));
   chk.finish();
-  model::compile(c.model);
+  try {
+    model::compile(c.model);
+  } catch (const model::PartOverlapError& e) {
+    throw InputError(part_overlap_issue(root, e.vehicle_part, e.track_part, e.what()));
+  }
   return c;
 }
 

@@ -2,6 +2,8 @@
 #include "quakerail/io/case_file.hpp"
 #include "quakerail/railway/input.hpp"
 
+#include "parts_input.hpp"
+
 namespace quakerail::io {
 
 namespace {
@@ -155,7 +157,7 @@ const Schema kContactSchema{
         number("flange_back_mm", "mm").min(1000).max(1600).def("1360").doc("back-to-back distance of the wheels (pub: 1360 mm)"),
         number("strip_width_mm", "mm").min(0.5).max(10).def("2").doc("width of the wheel-profile strips"),
         number("friction_coefficient").min(0).max(2).def("0.3").doc("Coulomb coefficient wheel/rail and wheel/slab (seed paper: 0.3)"),
-        number("slab_half_width_m", "m").min_exclusive(0).def("1.17").doc("slab-top extent either side of the centreline for the wheel strips (the slab part of `viaduct` has the same width by default: 2.34 m / 2)"),
+        number("slab_half_width_m", "m").min_exclusive(0).def("1.17").doc("slab-top extent either side of the centreline for the wheel strips; unless set, half of `viaduct.slab_width_m` when the viaduct is on (1.17 m), this default when it is off"),
     }};
 
 const Schema kViaductSchema{
@@ -244,6 +246,7 @@ const Schema kCaseSchema{
         map("contact", &kContactSchema).doc("railway level: wheel/rail and wheel/slab contact"),
         map("derailment", &kDerailmentSchema).doc("railway level: derailment criteria"),
         map("viaduct", &kViaductSchema).doc("railway level: viaduct cross-section and part contact after derailment"),
+        map("parts", &parts_schema()).doc("railway level: further track and vehicle parts (guards, stoppers, guides, meshes) and material pairs"),
         map("train", &kTrainSchema).doc("railway level: number of cars and inter-car members"),
         map_list("bodies", &kBodySchema).doc("rigid bodies (generic level; added to the railway level's)"),
         map_list("spring_dampers", &kSpringDamperSchema).doc("linear spring-dampers"),

@@ -173,9 +173,10 @@ void compile(Model& m) {
     m.nz += 2;
     const double clearance = contact::part_clearance(*c.vehicle_part, *c.track_part, reference_part_pose(m, c));
     if (clearance < -1e-3)
-      throw std::invalid_argument("compile: parts '" + c.vehicle_part->name + "' and '" + c.track_part->spec.name +
-                                  "' overlap by " + std::to_string(-clearance * 1e3) +
-                                  " mm at the reference pose (at most 1 mm allowed); move one of them");
+      throw PartOverlapError("compile: parts '" + c.vehicle_part->name + "' and '" + c.track_part->spec.name +
+                                 "' (pair '" + c.name + "') overlap by " + std::to_string(-clearance * 1e3) +
+                                 " mm at the reference pose (at most 1 mm allowed); move one of them",
+                             c.vehicle_part->name, c.track_part->spec.name);
   }
 
   // Derailment monitors: reference displacements and three roots each.

@@ -125,6 +125,17 @@ static void add_grid(model::VisualMesh& mesh, const std::vector<std::vector<Vec3
     }
 }
 
+void add_box_visual(model::VisualMesh& mesh, const Vec3& lo, const Vec3& hi, const model::BodyFrame& f) {
+  const int base = static_cast<int>(mesh.vertices_B.size());
+  for (int i = 0; i < 8; ++i)
+    mesh.vertices_B.push_back(f.R_B * Vec3(i & 1 ? hi.x() : lo.x(), i & 2 ? hi.y() : lo.y(), i & 4 ? hi.z() : lo.z()) + f.p_B);
+  const int faces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  for (const auto& q : faces) {
+    mesh.triangles.push_back({base + q[0], base + q[1], base + q[2]});
+    mesh.triangles.push_back({base + q[0], base + q[2], base + q[3]});
+  }
+}
+
 void add_visual_meshes(model::Model& m, const CarLayout& car, const ContactSetup& setup, const TrackParameters& track,
                        double section_length_m) {
   // Wheels: the generatrix (Y, Z at the wheel bottom) revolved about the wheelset's Y axis.
@@ -158,15 +169,9 @@ void add_visual_meshes(model::Model& m, const CarLayout& car, const ContactSetup
     add_grid(mesh, rows);
   }
   // Slab top of the section: a flat box below z = 0 of the section frame.
-  model::VisualMesh& slab = m.bodies[car.section].visual;
   const double hx = 0.5 * section_length_m, hy = 1.5, hz = 0.2;
-  for (int i = 0; i < 8; ++i)
-    slab.vertices_B.push_back(Vec3((i & 1 ? 1 : -1) * hx, (i & 2 ? 1 : -1) * hy, (i & 4 ? 0.0 : -2 * hz)));
-  const int faces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
-  for (const auto& q : faces) {
-    slab.triangles.push_back({q[0], q[1], q[2]});
-    slab.triangles.push_back({q[0], q[2], q[3]});
-  }
+  add_box_visual(m.bodies[car.section].visual, Vec3(-hx, -hy, -2 * hz), Vec3(hx, hy, 0),
+                 {car.section, Mat3::Identity(), Vec3::Zero()});
 }
 
 }  // namespace quakerail::railway

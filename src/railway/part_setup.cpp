@@ -85,11 +85,11 @@ contact::CrossSection shifted(const contact::CrossSection& s, const Vec2& d) {
 
 std::shared_ptr<const PartSetup> build_part_setup(const ViaductParameters& v, const VehiclePartDimensions& d,
                                                   const ContactSetup& contact, const TrackParameters& t,
-                                                  const VehicleParameters& vehicle) {
+                                                  const VehicleParameters& vehicle, UserParts user) {
   auto ps = std::make_shared<PartSetup>();
   ps->viaduct = v;
   ps->dims = d;
-  const double L = 0.5 * vehicle.geometry.car_length_m + 2.0;  // structure prisms: +-L along the track
+  const double L = structure_half_length_m(vehicle);  // structure prisms: +-L along the track
   const double z_mortar = -v.slab_thickness_m, z_roadbed = z_mortar - v.mortar_thickness_m;
   const double z_deck = z_roadbed - v.roadbed_thickness_m;
   const double rail_top = -t.slab_top_z_m();  // above the slab top
@@ -154,7 +154,35 @@ std::shared_ptr<const PartSetup> build_part_setup(const ViaductParameters& v, co
   ps->steel_concrete = ps->steel_steel;
   ps->steel_concrete.modulus_N_per_m3 = v.steel_concrete_modulus_N_per_m3;
   ps->steel_concrete.friction.mu = v.steel_concrete_mu;
+
+  for (const auto& tp : user.track) {
+    for (const auto& p : ps->structure)
+      if (p->spec.name == tp->spec.name)
+        throw std::invalid_argument("track part '" + tp->spec.name + "' has the name of a viaduct part; rename it");
+    ps->structure.push_back(tp);
+  }
+  ps->user = std::move(user);
   return ps;
+}
+
+const contact::PartLaw* PartSetup::law(const std::string& a, const std::string& b) const {
+  auto is = [&](const char* x, const char* y) { return (a == x && b == y) || (a == y && b == x); };
+  if (is("steel", "steel")) return &steel_steel;
+  if (is("steel", "concrete")) return &steel_concrete;
+  for (const MaterialPairLaw& m : user.materials)
+    if ((a == m.a && b == m.b) || (a == m.b && b == m.a)) return &m.law;
+  return nullptr;
+}
+
+PartMaterials part_materials(const PartSetup& ps) {
+  PartMaterials pm{{"steel"}, {}};
+  auto add = [](std::vector<std::string>& v, const std::string& m) {
+    if (std::find(v.begin(), v.end(), m) == v.end()) v.push_back(m);
+  };
+  for (const UserVehiclePart& u : ps.user.vehicle) add(pm.vehicle, u.part->material);
+  for (const auto& p : ps.structure) add(pm.track, p->spec.material);
+  add(pm.track, ps.rail[0]->spec.material);
+  return pm;
 }
 
 void attach_part_contacts(model::Model& m, const CarLayout& car, const PartSetup& ps, const ContactSetup& contact,
@@ -173,11 +201,22 @@ void attach_part_contacts(model::Model& m, const CarLayout& car, const PartSetup
     c.track = tf;
     c.vehicle_part = vp;
     c.track_part = tp;
-    c.law = tp->spec.material == "steel" ? ps.steel_steel : ps.steel_concrete;
+    const contact::PartLaw* law = ps.law(vp->material, tp->spec.material);
+    if (!law)
+      throw std::invalid_argument("part pair '" + c.name + "': no contact law for the materials '" + vp->material +
+                                  "' and '" + tp->spec.material + "'");
+    c.law = *law;
     m.part_contacts.push_back(c);
   };
+  auto rail = [&](int k, int s) {
+    model::BodyFrame rf = rail_frame_in_body(contact, t, s);
+    rf.body = car.rails[k][s];
+    return rf;
+  };
+  auto rail_name = [&](int k, int s) { return prefix + "rail" + std::to_string(k + 1) + "." + (s == 0 ? "left" : "right"); };
   const char* side_name[2] = {"left", "right"};
-  const std::vector<std::string> bed = {"slab", "ca_mortar", "roadbed", "deck"};
+  std::vector<std::string> bed = {"slab", "ca_mortar", "roadbed", "deck"};
+  for (const auto& p : ps.user.track) bed.push_back(p->spec.name);  // the case file's track parts face every part
   const std::vector<std::string> outer = {"parapet", "far_parapet", "adjacent_slab", "adjacent_ca_mortar",
                                           "adjacent_roadbed", "adjacent_rail_left", "adjacent_rail_right"};
   for (int k = 0; k < 4; ++k) {
@@ -196,11 +235,7 @@ void attach_part_contacts(model::Model& m, const CarLayout& car, const PartSetup
     }
     items.push_back({wsn + "gear_case", {ws, Mat3::Identity(), Vec3::Zero()}, ps.gear_case});
     for (const Item& it : items) {
-      for (int s = 0; s < 2; ++s) {
-        model::BodyFrame rf = rail_frame_in_body(contact, t, s);
-        rf.body = car.rails[k][s];
-        add(it.name, it.frame, it.part, prefix + "rail" + std::to_string(k + 1) + "." + side_name[s], rf, ps.rail[s]);
-      }
+      for (int s = 0; s < 2; ++s) add(it.name, it.frame, it.part, rail_name(k, s), rail(k, s), ps.rail[s]);
       for (const std::string& b : bed) add(it.name, it.frame, it.part, prefix + b, section, structure(b));
     }
   }
@@ -213,6 +248,35 @@ void attach_part_contacts(model::Model& m, const CarLayout& car, const PartSetup
   const model::BodyFrame cf{car.carbody, Mat3::Identity(), Vec3::Zero()};
   for (const auto& list : {bed, outer})
     for (const std::string& p : list) add(prefix + "carbody", cf, ps.carbody, prefix + p, section, structure(p));
+
+  // The case file's vehicle parts, on every body of their kind: against the whole structure and
+  // the rails under that body (a wheelset's own, a bogie's two wheelsets', all of the car's).
+  for (const UserVehiclePart& u : ps.user.vehicle) {
+    std::vector<std::pair<int, std::string>> bodies;  // body, name prefix
+    std::vector<std::vector<int>> axles;              // the wheelsets whose rails it faces
+    if (u.body == PartBody::Carbody) {
+      bodies.push_back({car.carbody, prefix + "carbody."});
+      axles.push_back({0, 1, 2, 3});
+    } else if (u.body == PartBody::Bogie) {
+      for (int b = 0; b < 2; ++b) {
+        bodies.push_back({car.bogies[b], prefix + "bogie" + std::to_string(b + 1) + "."});
+        axles.push_back({2 * b, 2 * b + 1});
+      }
+    } else {
+      for (int k = 0; k < 4; ++k) {
+        bodies.push_back({car.wheelsets[k], prefix + "wheelset" + std::to_string(k + 1) + "."});
+        axles.push_back({k});
+      }
+    }
+    for (size_t i = 0; i < bodies.size(); ++i) {
+      const model::BodyFrame bf{bodies[i].first, Mat3::Identity(), Vec3::Zero()};
+      const std::string name = bodies[i].second + u.part->name;
+      for (const auto& list : {bed, outer})
+        for (const std::string& p : list) add(name, bf, u.part, prefix + p, section, structure(p));
+      for (int k : axles[i])
+        for (int s = 0; s < 2; ++s) add(name, bf, u.part, rail_name(k, s), rail(k, s), ps.rail[s]);
+    }
+  }
 }
 
 namespace {
@@ -240,14 +304,14 @@ void add_box(model::VisualMesh& mesh, const contact::VehiclePart& p, const model
     lo = lo.cwiseMin(q);
     hi = hi.cwiseMax(q);
   }
-  const int base = static_cast<int>(mesh.vertices_B.size());
-  for (int i = 0; i < 8; ++i)
-    mesh.vertices_B.push_back(f.R_B * Vec3(i & 1 ? hi.x() : lo.x(), i & 2 ? hi.y() : lo.y(), i & 4 ? hi.z() : lo.z()) + f.p_B);
-  const int faces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
-  for (const auto& q : faces) {
-    mesh.triangles.push_back({base + q[0], base + q[1], base + q[2]});
-    mesh.triangles.push_back({base + q[0], base + q[2], base + q[3]});
-  }
+  add_box_visual(mesh, lo, hi, f);
+}
+
+// Appends one mesh to another.
+void append(model::VisualMesh& to, const model::VisualMesh& from) {
+  const int base = static_cast<int>(to.vertices_B.size());
+  to.vertices_B.insert(to.vertices_B.end(), from.vertices_B.begin(), from.vertices_B.end());
+  for (const auto& t : from.triangles) to.triangles.push_back({base + t[0], base + t[1], base + t[2]});
 }
 
 }  // namespace
@@ -278,6 +342,13 @@ void add_part_visuals(model::Model& m, const CarLayout& car, const PartSetup& ps
     add_box(ws, *ps.axle_box[0], id);
     add_box(ws, *ps.axle_box[1], id);
     add_box(ws, *ps.gear_case, id);
+  }
+  for (const UserVehiclePart& u : ps.user.vehicle) {
+    if (u.body == PartBody::Carbody) append(m.bodies[car.carbody].visual, u.visual);
+    if (u.body == PartBody::Bogie)
+      for (int b : car.bogies) append(m.bodies[b].visual, u.visual);
+    if (u.body == PartBody::Wheelset)
+      for (int w : car.wheelsets) append(m.bodies[w].visual, u.visual);
   }
 }
 

@@ -8,3 +8,7 @@ quakerail_add_test(test_bad_input SOURCES test_bad_input.cpp LIBS quakerail_io)
 
 # Vehicle files: bundled files == parameter sets, precedence file < case < --set, bad files.
 quakerail_add_test(test_vehicle_files SOURCES test_vehicle_files.cpp LIBS quakerail_io)
+
+# Case-file parts (issue 15): pairs, laws, meshes from STL, bad input at file:line, a resting mesh.
+quakerail_add_test(test_case_parts SOURCES test_case_parts.cpp LIBS quakerail_io quakerail_solve)
+target_include_directories(test_case_parts PRIVATE ${PROJECT_SOURCE_DIR}/tests/solve)

@@ -281,7 +281,7 @@ TEST(PartContactInput, PartsThatOverlapAtTheReferencePoseAreRefused) {
     FAIL() << "an overlap of 20 mm was accepted";
   } catch (const std::invalid_argument& e) {
     const std::string what = e.what();
-    EXPECT_NE(what.find("'block' and 'base' overlap by 20.0"), std::string::npos) << what;
+    EXPECT_NE(what.find("'block' and 'base' (pair 'block/base') overlap by 20.0"), std::string::npos) << what;
     EXPECT_NE(what.find("move one of them"), std::string::npos) << what;
   }
 }

@@ -11,6 +11,7 @@
 
 #include <array>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -290,6 +291,13 @@ std::string state_owner(const Model& model, int i);
 /// Lays out the state, computes reference lengths and event counts. Throws std::invalid_argument
 /// on an inconsistent model (the case loader reports user errors before this).
 void compile(Model& model);
+
+/// What compile() throws for two parts that overlap at the reference pose (more than 1 mm).
+struct PartOverlapError : std::invalid_argument {
+  PartOverlapError(const std::string& message, std::string vehicle, std::string track)
+      : std::invalid_argument(message), vehicle_part(std::move(vehicle)), track_part(std::move(track)) {}
+  std::string vehicle_part, track_part;  ///< the parts' own names (VehiclePart::name, TrackPartSpec::name)
+};
 
 /// Discrete modes of the event-driven elements, flipped only at events.
 struct Modes {

@@ -25,7 +25,7 @@ struct ContactParameters {
   double gauge_height_m = 0.014;      // pub: gauge measured 14 mm below the rail top
   double strip_width_m = 2e-3;        // DESIGN.md 4.1: 1-3 mm strips [m]
   double friction_coefficient = 0.3;  // pub: seed paper, Coulomb mu = 0.3
-  double slab_half_width_m = 1.5;     // assumed: slab top extent either side of the centreline [m]
+  double slab_half_width_m = 1.17;    // slab top extent either side of the centreline [m]: half the viaduct slab (2.34 m)
   double lateral_limit_m = 0.07;      // pub: +-70 mm relative lateral wheel/rail displacement
   double drop_limit_m = 0.05;         // assumed: wheel fallen when 50 mm below its rail
 };
@@ -58,6 +58,9 @@ void attach_wheel_contacts(model::Model& m, const CarLayout& car, const ContactS
 /// Animation shapes of a car's track and wheels (call after attach_wheel_contacts): each wheelset
 /// gets its two wheel profiles revolved about the axle, each rail piece its head profile extruded
 /// along its length, the section body the slab top as a box. Visual only.
+/// Appends the box [lo, hi] of the frame f (in its body) to a visual mesh as 12 outward triangles.
+void add_box_visual(model::VisualMesh& mesh, const Vec3& lo, const Vec3& hi, const model::BodyFrame& f);
+
 void add_visual_meshes(model::Model& m, const CarLayout& car, const ContactSetup& setup, const TrackParameters& track,
                        double section_length_m);
 

@@ -63,6 +63,28 @@ struct VehiclePartDimensions {
   double carbody_roof_height_m = 3.65;           // pub: Shinkansen car height
 };
 
+/// Parts given in the case file (docs/contact.md, "Parts in the case file").
+/// Track part: a prism in the section frame (X along the track from the car centre), added to the
+/// structure of every car; every vehicle part faces it. Vehicle part: fixed to a body kind, the
+/// same on every such body of every car, in that body's frame (origin at its centre of mass); it
+/// faces the structure and the rails under its body.
+enum class PartBody { Carbody, Bogie, Wheelset };
+struct UserVehiclePart {
+  PartBody body = PartBody::Carbody;
+  std::shared_ptr<const contact::VehiclePart> part;  ///< points in the body frame
+  model::VisualMesh visual;                          ///< its shape, in the body frame
+};
+/// Contact law of a material pair (a, b in either order).
+struct MaterialPairLaw {
+  std::string a, b;
+  contact::PartLaw law;
+};
+struct UserParts {
+  std::vector<std::shared_ptr<const contact::TrackPart>> track;
+  std::vector<UserVehiclePart> vehicle;
+  std::vector<MaterialPairLaw> materials;  ///< beyond steel/steel and steel/concrete (viaduct keys)
+};
+
 /// The structure and rail parts of a car and the vehicle parts, compiled once per case.
 struct PartSetup {
   ViaductParameters viaduct;
@@ -72,22 +94,36 @@ struct PartSetup {
   std::shared_ptr<const contact::VehiclePart> wheel[2];              // per side, wheel frame
   std::shared_ptr<const contact::VehiclePart> axle_box[2], gear_case, bogie_frame, carbody;
   contact::PartLaw steel_steel, steel_concrete;
+  UserParts user;  ///< the case file's parts (its track parts are also in `structure`)
+  /// The law of a material pair, or nullptr if the table has none.
+  const contact::PartLaw* law(const std::string& a, const std::string& b) const;
 };
+
+/// The materials of the parts each side can bring to a pair: {vehicle side, track side}.
+struct PartMaterials {
+  std::vector<std::string> vehicle, track;
+};
+PartMaterials part_materials(const PartSetup& parts);
+
+/// Half length along X of every car's structure prisms (and the default of a case-file track part):
+/// half the car length + 2 m [m].
+inline double structure_half_length_m(const VehicleParameters& vehicle) { return 0.5 * vehicle.geometry.car_length_m + 2.0; }
 
 /// Builds the parts for this track and vehicle (throws std::invalid_argument for a cross-section
 /// the numbers make invalid, naming the part).
 std::shared_ptr<const PartSetup> build_part_setup(const ViaductParameters& viaduct, const VehiclePartDimensions& dims,
                                                   const ContactSetup& contact, const TrackParameters& track,
-                                                  const VehicleParameters& vehicle);
+                                                  const VehicleParameters& vehicle, UserParts user = {});
 
 /// Adds the part pairs of one car (call after attach_wheel_contacts; names "<vehicle part>/<track
-/// part>", e.g. "car1.wheelset1.left.wheel/car1.rail1.left").
+/// part>", e.g. "car1.wheelset1.left.wheel/car1.rail1.left"). Throws std::invalid_argument if a
+/// pair's materials have no law (part_materials tells the loader which pairs to check first).
 void attach_part_contacts(model::Model& m, const CarLayout& car, const PartSetup& parts, const ContactSetup& contact,
                           const TrackParameters& track, const std::string& prefix);
 
 /// Animation shapes of the parts (call after add_visual_meshes, replacing its slab box and rail
 /// heads): the structure prisms on the section body, each rail piece's whole cross-section, the
-/// carbody, bogie-frame, axle-box and gear-case boxes. Visual only.
+/// carbody, bogie-frame, axle-box and gear-case boxes, the case file's parts. Visual only.
 void add_part_visuals(model::Model& m, const CarLayout& car, const PartSetup& parts, const ContactSetup& contact,
                       const TrackParameters& track);
 
