@@ -21,12 +21,6 @@ bool covered_here(const VehiclePart& v, const TrackPart& t, int i, double z) {
   return v.strip_covered[i] && z > t.spec.strip_cover_above_m;
 }
 
-// Bound on how far any point of the part moved between poses A and B [m]: |dp| + r |R_A - R_B|_2,
-// with |dR|_2 = |dR|_F / sqrt 2 for the difference of two rotations.
-double motion_bound(const Pose& a, const Pose& b, double radius) {
-  return (a.p - b.p).norm() + radius * (a.R - b.R).norm() * 0.7071067811865476;
-}
-
 void query_points(const VehiclePart& v, const TrackPart& t, const PartBroadPhase& broad, const Pose& X, int first,
                   int last, PartPairWorkspace& ws, double& nearest_other);
 
@@ -95,7 +89,7 @@ void evaluate_part_pair(const VehiclePart& v, const TrackPart& t, const PartLaw&
   out = PartPairResult{};
   ++ws.evaluations;
   const Pose& X = motion.X_TW;
-  if (!ws.queried || motion_bound(ws.X_query, X, v.bound_radius) > ws.requery_motion_m) query(v, t, broad, X, ws);
+  if (!ws.queried || pose_motion_bound(ws.X_query, X, v.bound_radius) > ws.requery_motion_m) query(v, t, broad, X, ws);
 
   Vec3 force = Vec3::Zero(), torque = Vec3::Zero(), normal_sum = Vec3::Zero(), point_sum = Vec3::Zero();
   double N = 0.0;

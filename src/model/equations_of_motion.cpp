@@ -34,6 +34,10 @@ Workspace::Workspace(const Model& m)
   }
   pc_body_pose.resize(m.part_body_pairs.size());
   pc_body_ref.resize(m.part_contacts.size());
+  pc_group.resize(m.part_body_pairs.size());
+  for (const PartContact& c : m.part_contacts)
+    if (c.body_pair >= 0)
+      pc_group[c.body_pair].lever = std::max(pc_group[c.body_pair].lever, c.vehicle.p_B.norm() + c.vehicle_part->bound_radius);
 }
 
 // Free body: m a = F + m g;  I dw/dt = tau - w x I w  (body axes);  dq/dt from the Cardan map.

@@ -148,6 +148,13 @@ struct PartBroadPhase {
   double margin_m = 5e-3;  ///< points closer than this are candidates [m]
 };
 
+/// Bound on how far any point within `radius` of the origin of the moving frame moved between its
+/// poses A and B [m]: |dp| + radius |R_A - R_B|_2 (|dR|_2 = |dR|_F / sqrt 2 for two rotations).
+/// A metric on poses for a given radius, so bounds add along a chain of poses.
+inline double pose_motion_bound(const Pose& a, const Pose& b, double radius) {
+  return (a.p - b.p).norm() + radius * (a.R - b.R).norm() * 0.7071067811865476;
+}
+
 /// Per-pair mutable state (one per pair per thread), preallocated.
 struct PartPairWorkspace {
   bool queried = false;

@@ -54,6 +54,15 @@ struct Workspace {
   std::vector<contact::PartPairResult> pc_result;
   std::vector<contact::Pose> pc_body_pose;  // per body pair: vehicle body in track body frame
   std::vector<contact::Pose> pc_body_ref;   // per pair: that pose at the pair's last query
+  // Per body pair: while every pair of the two bodies is idle, one test for all of them.
+  struct PartGroup {
+    contact::Pose ref;    // the body pair's pose when `slack` was computed
+    double slack = -1.0;  // every pair stays idle while the bodies move less than this [m]; < 0: test each
+    double lever = 0.0;   // largest |frame origin| + part radius over the pairs [m]
+    double next_slack = 0.0;
+    bool idle = false;
+  };
+  std::vector<PartGroup> pc_group;
 };
 
 /// Pose and velocity of every body at time t from the state (fills R_WB, p_W, v_W, w_B, w_W).
