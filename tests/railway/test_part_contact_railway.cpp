@@ -111,3 +111,61 @@ TEST(PartContactRailway, FlagshipCarStaysOnTheStructureAfterItDerails) {
   EXPECT_GT(lowest.z, deck_top) << "nothing went below the deck";
   EXPECT_TRUE(r.left_structure || std::abs(r.t_reached_s - c.run.t_end_s) < 1e-9) << "ran to the end or left the structure";
 }
+
+TEST(PartContactRailway, WheelsDroppedBesideTheRailsLandOnTheSlabAtTheirRadius) {
+  // The flagship car, no excitation within the run, settled on its rails and then moved 0.3 m to
+  // the left: the right wheels hang between the rails, the left ones outside the left rail, all
+  // over the slab (half width 1.17 m). Released, the car falls the rail top's height above the
+  // slab and must rest on the slab on its flange tips (a wheel on a flat floor stands on its
+  // largest radius): each axle the profile's largest radius above the slab top (within the
+  // strips' penetration, 2 mm stated), the slab carrying the car's weight, the rails nothing.
+  const io::Case c = io::load_case(base_case(), {"excitation.sine.start_s=100", "time.end_s=4", "derailment.stop_at_first=false"});
+  const model::Model& m = c.model;
+  std::vector<double> y = model::reference_state(m);
+  ASSERT_TRUE(solve::solve_static_equilibrium(m, 0.0, y).converged);
+  double vehicle_mass = 0;
+  for (const model::Body& b : m.bodies) {
+    const bool vehicle = b.kind != model::BodyKind::Prescribed && b.name.find(".rail") == std::string::npos;
+    if (!vehicle) continue;
+    vehicle_mass += b.mass_kg;
+    y[b.q_offset + 1] += 0.3;
+  }
+  test::RecordingObserver rec(m);
+  const solve::RunResult r = solve::simulate(m, c.solver, c.run, y, &rec);
+  ASSERT_TRUE(r.ok) << r.failure;
+  const auto& yf = rec.samples.back().y;
+  model::Workspace ws(m);
+  std::vector<double> yd(m.n_state());
+  const model::Modes modes = model::modes_from_state(m, c.run.t_end_s, yf.data(), ws);
+  model::rhs(m, modes, model::Part::All, c.run.t_end_s, yf.data(), yd.data(), ws);
+  const railway::TrackParameters track;
+  const auto setup = railway::build_contact_setup(railway::ContactParameters{}, track, railway::VehicleParameters{}.geometry.wheel_radius_m);
+  double r_max = 0;  // the wheel profile's largest radius (flange tip)
+  const contact::ProfileCurve& gen = setup->wheel[0].curve_S;
+  for (int i = 0; i <= 2000; ++i) r_max = std::max(r_max, -gen.point(gen.length() * i / 2000).y());
+  const double slab_top = track.slab_top_z_m();
+  // Vertical loads: the slab targets of the wheel strips and the slab part, against the rails.
+  double on_slab = 0, on_rails = 0;
+  for (size_t k = 0; k < m.wheel_contacts.size(); ++k)
+    for (size_t t = 0; t < m.wheel_contacts[k].targets.size(); ++t) {
+      const double fz = ws.wc_result[k].wrench[t].force.z();
+      (t == 0 ? on_rails : on_slab) += fz;
+    }
+  for (size_t k = 0; k < m.part_contacts.size(); ++k) {
+    const std::string& n = m.part_contacts[k].name;
+    (n.find(".rail") != std::string::npos ? on_rails : on_slab) += ws.pc_result[k].wrench.force.z();
+  }
+  const double weight = vehicle_mass * 9.80665;
+  std::printf("  dropped car: slab carries %.1f kN, rails %.1f kN, weight %.1f kN\n", 1e-3 * on_slab, 1e-3 * on_rails,
+              1e-3 * weight);
+  EXPECT_NEAR(on_slab, weight, 0.01 * weight) << "the slab carries the car";
+  EXPECT_LT(std::abs(on_rails), 1e-3 * weight) << "the rails carry nothing";
+  for (int k = 0; k < 4; ++k) {
+    const model::Body& w = m.bodies[m.body_index("car1.wheelset" + std::to_string(k + 1))];
+    const double height = yf[w.q_offset + 2] - slab_top;
+    std::printf("  wheelset %d: axle %.2f mm above the slab top (flange-tip radius %.2f mm), y %.3f m\n", k + 1,
+                1e3 * height, 1e3 * r_max, yf[w.q_offset + 1]);
+    EXPECT_LT(height, r_max) << "wheelset " << k + 1 << " rests on the slab";
+    EXPECT_GT(height, r_max - 2e-3) << "wheelset " << k + 1 << " within the stated penetration";
+  }
+}
