@@ -13,6 +13,7 @@
 #include "commands.hpp"
 #include "quakerail/io/case_file.hpp"
 #include "quakerail/io/provenance.hpp"
+#include "quakerail/io/post_derailment.hpp"
 #include "quakerail/io/run_output.hpp"
 #include "quakerail/io/vtk_writer.hpp"
 #include "run_support.hpp"
@@ -109,7 +110,10 @@ void run_case(const RunArgs& a) {
   io::TimeseriesWriter writer(c.model, a.out_dir + "/timeseries.csv");
   std::unique_ptr<io::VtkWriter> vtk;
   if (a.vtk) vtk = std::make_unique<io::VtkWriter>(c.model, a.out_dir + "/vtk", a.vtk_dt_s);
-  io::ObserverFan outputs(vtk ? std::vector<solve::Observer*>{&writer, vtk.get()} : std::vector<solve::Observer*>{&writer});
+  io::PostDerailmentObserver post(c.model, c.case_parts, a.out_dir + "/post_derailment.csv");
+  std::vector<solve::Observer*> observers{&writer, &post};
+  if (vtk) observers.push_back(vtk.get());
+  io::ObserverFan outputs(observers);
   ProgressObserver progress(outputs, c.run.t_end_s);
   solve::RunResult r;
   if (c.start_from_equilibrium && !eq.converged) {
@@ -121,6 +125,7 @@ void run_case(const RunArgs& a) {
   writer.flush();
   auto summary = io::run_summary(c, r, solve::scheme_name(c.solver.scheme), c.start_from_equilibrium ? &eq : nullptr);
   if (!c.model.part_contacts.empty()) summary["part_contacts"] = writer.part_contact_summary();
+  if (c.model.body_index("car1.section") >= 0) summary["post_derailment"] = post.summary(r);
   summary["provenance"] = provenance;
   io::write_json(a.out_dir + "/summary.json", summary);
 

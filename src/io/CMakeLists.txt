@@ -5,6 +5,7 @@ add_library(quakerail_io STATIC
   case_loader.cpp
   mesh_file.cpp
   parts_input.cpp
+  post_derailment.cpp
   provenance.cpp
   run_output.cpp
   vtk_writer.cpp)

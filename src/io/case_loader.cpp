@@ -257,6 +257,8 @@ bool build_railway(const View& root, const std::string& case_dir, Case& c, Check
     chk.add(root.issue("parts", "case-file parts need the part contact: viaduct.enabled is false"));
   else if (vp.enabled)
     user = read_parts(pv, case_dir, railway::structure_half_length_m(vehicle), chk.issues);
+  for (const auto& t : user.track) c.case_parts.push_back(t->spec.name);
+  for (const auto& v : user.vehicle) c.case_parts.push_back(v.part->name);
   if (!chk.issues.empty()) return true;
   std::shared_ptr<const railway::ContactSetup> setup;
   try {

@@ -23,6 +23,7 @@ struct Case {
   solve::SolverOptions solver;
   solve::RunOptions run;
   bool start_from_equilibrium = true;   // initial_state: equilibrium | reference
+  std::vector<std::string> case_parts;  // names of the `parts` track and vehicle parts (the devices)
 };
 
 /// The schema of a whole case file (root table).
