@@ -106,7 +106,7 @@ void run_case(const RunArgs& a) {
   solve::EquilibriumResult eq;
   if (c.start_from_equilibrium) eq = solve::solve_static_equilibrium(c.model, c.run.t_start_s, y0);
 
-  io::TimeseriesWriter writer(c.model, a.out_dir + "/timeseries.csv");
+  io::TimeseriesWriter writer(c, a.out_dir);
   std::unique_ptr<io::VtkWriter> vtk;
   if (a.vtk) vtk = std::make_unique<io::VtkWriter>(c.model, a.out_dir + "/vtk", a.vtk_dt_s);
   io::ObserverFan outputs(vtk ? std::vector<solve::Observer*>{&writer, vtk.get()} : std::vector<solve::Observer*>{&writer});

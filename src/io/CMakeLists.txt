@@ -3,6 +3,8 @@ include(schema.cmake)
 add_library(quakerail_io STATIC
   case_schema.cpp
   case_loader.cpp
+  channels.cpp
+  output_options.cpp
   provenance.cpp
   run_output.cpp
   vtk_writer.cpp)

@@ -12,6 +12,7 @@
 #include "quakerail/railway/train.hpp"
 
 #include "quakerail/io/case_file.hpp"
+#include "output_options.hpp"
 
 namespace quakerail::io {
 
@@ -345,8 +346,11 @@ Case build_case(const Document& doc) {
   int dynamic = 0;
   for (const auto& b : c.model.bodies) dynamic += b.kind != model::BodyKind::Prescribed;
   if (dynamic == 0 && chk.issues.empty()) chk.add(root.issue("bodies", "at least one body must be free or a wheelset"));
+  // Outputs: channel groups and the sites of the derived channels.
+  read_outputs(doc, root.map("outputs"), c, chk.issues);
   chk.finish();
   model::compile(c.model);
+  c.sites = railway_channel_sites(c.model, c.outputs.floor_height_m);
   return c;
 }
 

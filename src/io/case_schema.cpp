@@ -143,6 +143,15 @@ const Schema kTimeSchema{
         number("output_dt_s", "s").min_exclusive(0).def("0.01").doc("output interval"),
     }};
 
+// Outputs: channel groups, format and rate (docs/outputs.md; read by output_options.cpp).
+const Schema kOutputsSchema{
+    "outputs",
+    "What a run writes (docs/outputs.md): the channel groups of the time series and where the derived channels are measured.",
+    {
+        string_list("groups").def("[bodies, section, floor, elements, couplers, wheels, safety]").doc("channel groups written, any of: bodies, section, floor, elements, couplers, wheels, safety (docs/outputs.md)"),
+        number("floor_height_m", "m").min(0).max(5).def("1.3").doc("height above rail top of the carbody floor points above each bogie centre (group floor) [assumed: Shinkansen floor about 1.3 m]"),
+    }};
+
 // Railway level: contact, derailment criteria and the train (vehicle, track and excitation
 // schemas come from the railway layer).
 const Schema kContactSchema{
@@ -234,6 +243,7 @@ const Schema kCaseSchema{
     {
         map("case", &kCaseInfoSchema).required().doc("name and description"),
         map("time", &kTimeSchema).required().doc("interval and outputs"),
+        map("outputs", &kOutputsSchema).doc("channel groups and output format (docs/outputs.md)"),
         map("solver", &kSolverSchema).doc("integration"),
         enumeration("initial_state", {"equilibrium", "reference"}).def("equilibrium").doc("settle under gravity first, or start at the reference pose with the given velocities"),
         vec3("gravity_mps2", "m/s^2").def("[0, 0, -9.80665]").doc("gravitational acceleration in world axes"),

@@ -149,7 +149,7 @@ RunRecord execute_run(const Study& s, const std::string& case_name, double frequ
     std::unique_ptr<io::TimeseriesWriter> writer;
     if (!timeseries_dir.empty()) {
       std::filesystem::create_directories(timeseries_dir);
-      writer = std::make_unique<io::TimeseriesWriter>(c.model, timeseries_dir + "/timeseries.csv");
+      writer = std::make_unique<io::TimeseriesWriter>(c, timeseries_dir);
     }
     solve::RunResult r;
     if (c.start_from_equilibrium && !eq.converged) {

@@ -8,3 +8,6 @@ quakerail_add_test(test_bad_input SOURCES test_bad_input.cpp LIBS quakerail_io)
 
 # Vehicle files: bundled files == parameter sets, precedence file < case < --set, bad files.
 quakerail_add_test(test_vehicle_files SOURCES test_vehicle_files.cpp LIBS quakerail_io)
+
+# Output channels (issue 18): Y/Q, dQ/Q, wheel lift, floor and section accelerations.
+quakerail_add_test(test_channels SOURCES test_channels.cpp LIBS quakerail_io)

@@ -8,11 +8,19 @@
 #include <string>
 #include <vector>
 
+#include "quakerail/io/channels.hpp"
 #include "quakerail/io/schema.hpp"
 #include "quakerail/model/model.hpp"
 #include "quakerail/solve/simulation.hpp"
 
 namespace quakerail::io {
+
+/// What a run writes (the case's `outputs` map).
+struct OutputOptions {
+  std::vector<ChannelGroup> groups{ChannelGroup::Bodies, ChannelGroup::Section, ChannelGroup::Floor, ChannelGroup::Elements,
+                                   ChannelGroup::Couplers, ChannelGroup::Wheels, ChannelGroup::Safety};
+  double floor_height_m = 1.3;   // height of the carbody floor points above rail top [m]
+};
 
 /// Everything a run needs, compiled from one case file.
 struct Case {
@@ -23,6 +31,8 @@ struct Case {
   solve::SolverOptions solver;
   solve::RunOptions run;
   bool start_from_equilibrium = true;   // initial_state: equilibrium | reference
+  OutputOptions outputs;
+  ChannelSites sites;                   // railway level: floor points, static wheel loads
 };
 
 /// The schema of a whole case file (root table).

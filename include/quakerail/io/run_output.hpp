@@ -1,5 +1,5 @@
-// Run outputs: timeseries.csv (first column t_s, then named channels with units in the names)
-// written as the run goes, and summary.json with status, solver statistics, events and failure.
+// Run outputs: timeseries.csv (first column t_s, then the channels of the selected groups,
+// quakerail/io/channels.hpp, with units in the names) written as the run goes, and summary.json with status, solver statistics, events and failure.
 #pragma once
 
 #include <fstream>
@@ -9,21 +9,9 @@
 #include <nlohmann/json.hpp>
 
 #include "quakerail/io/case_file.hpp"
+#include "quakerail/io/channels.hpp"
 
 namespace quakerail::io {
-
-/// One output column: its name (with unit) and where its value comes from.
-struct Channel {
-  enum class Source { BodyQ, PrescribedDisp, SpringForce, SpringStroke, MlForce, MlStroke, WdForce, WdStroke, WdActive, CouplerForce1, CouplerForce2, CouplerBar, CouplerStroke, WheelRailDy, WheelRailDz, WheelRailNormal,
-                      WheelRailLateral, WheelFlange, WheelSlabNormal };
-  std::string name;
-  Source source;
-  int index = 0;      // body or element index
-  int component = 0;  // axis or generalized coordinate
-};
-
-/// The default channels of a model: every body's pose, every element's force and stroke.
-std::vector<Channel> default_channels(const model::Model& m);
 
 /// Streams samples to CSV (flushed every few rows, so a failed or killed run keeps them). With part
 /// contacts, also part_contacts.csv beside it: one row per sample and pair in contact (long format,
@@ -31,7 +19,8 @@ std::vector<Channel> default_channels(const model::Model& m);
 /// and the force-weighted contact point in the track part's frame x_m, y_m, z_m.
 class TimeseriesWriter : public solve::Observer {
  public:
-  TimeseriesWriter(const model::Model& m, const std::string& path);
+  /// Writes `dir`/timeseries.csv with the channels of the case's output groups.
+  TimeseriesWriter(const Case& c, const std::string& dir);
   /// Pairs that touched at a sample: first and last time, largest normal force, in order of first
   /// contact (summary.json "part_contacts").
   nlohmann::json part_contact_summary() const;
@@ -42,9 +31,7 @@ class TimeseriesWriter : public solve::Observer {
 
  private:
   const model::Model& model_;
-  std::vector<Channel> channels_;
-  model::Workspace ws_;
-  std::vector<double> ydot_;
+  ChannelEvaluator eval_;
   std::ofstream out_;
   std::string line_;  // one formatted row, reused (no allocation per sample)
   std::vector<model::EventRecord> events_;
