@@ -38,6 +38,8 @@ find_package(fmt 9 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(OpenSSL 3 REQUIRED COMPONENTS Crypto)  # SHA-256 of the input files (provenance)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HDF5_SERIAL REQUIRED IMPORTED_TARGET hdf5-serial)  # timeseries.h5 (libhdf5-dev)
 
 # Compiler warnings for every project target.
 add_library(quakerail_warnings INTERFACE)

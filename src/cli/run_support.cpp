@@ -39,12 +39,14 @@ void prepare_output_dir(const std::string& dir, bool force) {
   if (fs::exists(p, ec) && !fs::is_directory(p, ec))
     bad_output_dir(dir, "'" + dir + "' is a file, not a folder: give a folder for the outputs");
   if (fs::is_directory(p, ec)) {
-    const bool used = fs::exists(p / "summary.json", ec) || fs::exists(p / "timeseries.csv", ec);
+    const bool used = fs::exists(p / "summary.json", ec) || fs::exists(p / "timeseries.csv", ec) ||
+                      fs::exists(p / "timeseries.h5", ec);
     if (used && !force)
       bad_output_dir(dir, "the folder '" + dir + "' holds the outputs of a previous run (summary.json or "
                           "timeseries.csv); choose a new folder, or pass --force to replace them");
     if (used)
-      for (const char* own : {"summary.json", "summary.json.tmp", "timeseries.csv", "resolved_case.yaml", "figures", "vtk"}) {
+      for (const char* own : {"summary.json", "summary.json.tmp", "timeseries.csv", "timeseries.h5", "part_contacts.csv",
+                              "resolved_case.yaml", "figures", "vtk"}) {
         fs::remove_all(p / own, ec);
         if (ec) bad_output_dir(dir, "--force: cannot remove " + (p / own).string() + ": " + ec.message());
       }

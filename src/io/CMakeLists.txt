@@ -5,11 +5,14 @@ add_library(quakerail_io STATIC
   case_loader.cpp
   channels.cpp
   output_options.cpp
+  hdf5_writer.cpp
   provenance.cpp
   run_output.cpp
   vtk_writer.cpp)
 add_library(quakerail::io ALIAS quakerail_io)
 target_link_libraries(quakerail_io
   PUBLIC quakerail_schema quakerail_solve quakerail_railway nlohmann_json::nlohmann_json
-  PRIVATE fmt::fmt OpenSSL::Crypto
+  PRIVATE fmt::fmt OpenSSL::Crypto PkgConfig::HDF5_SERIAL
   PRIVATE quakerail_warnings)
+# HDF5 from Debian's libhdf5-dev, the serial build (the default hdf5.pc points at the MPI one).
+set_source_files_properties(hdf5_writer.cpp PROPERTIES COMPILE_DEFINITIONS "QUAKERAIL_VERSION_STRING=\"${PROJECT_VERSION}\"")

@@ -347,7 +347,7 @@ Case build_case(const Document& doc) {
   for (const auto& b : c.model.bodies) dynamic += b.kind != model::BodyKind::Prescribed;
   if (dynamic == 0 && chk.issues.empty()) chk.add(root.issue("bodies", "at least one body must be free or a wheelset"));
   // Outputs: channel groups and the sites of the derived channels.
-  read_outputs(doc, root.map("outputs"), c, chk.issues);
+  read_outputs(doc, root, c, chk.issues);
   chk.finish();
   model::compile(c.model);
   c.sites = railway_channel_sites(c.model, c.outputs.floor_height_m);

@@ -149,6 +149,8 @@ const Schema kOutputsSchema{
     "What a run writes (docs/outputs.md): the channel groups of the time series and where the derived channels are measured.",
     {
         string_list("groups").def("[bodies, section, floor, elements, couplers, wheels, safety]").doc("channel groups written, any of: bodies, section, floor, elements, couplers, wheels, safety (docs/outputs.md)"),
+        enumeration("format", {"csv", "hdf5", "both"}).def("csv").doc("timeseries.csv, timeseries.h5 (HDF5: one compressed dataset per group, units as attributes) or both"),
+        number("dt_s", "s").min_exclusive(0).doc("output interval; replaces time.output_dt_s when given"),
         number("floor_height_m", "m").min(0).max(5).def("1.3").doc("height above rail top of the carbody floor points above each bogie centre (group floor) [assumed: Shinkansen floor about 1.3 m]"),
     }};
 

@@ -6,9 +6,23 @@
 
 namespace quakerail::io {
 
-void read_outputs(const Document& doc, const View& outputs, Case& c, std::vector<InputIssue>& issues) {
+void read_outputs(const Document& doc, const View& root, Case& c, std::vector<InputIssue>& issues) {
+  const View outputs = root.map("outputs");
   OutputOptions& o = c.outputs;
   o.floor_height_m = outputs.number("floor_height_m");
+  const std::string format = outputs.string("format");
+  o.csv = format != "hdf5";
+  o.hdf5 = format != "csv";
+
+  // Output rate: outputs.dt_s, when given, replaces time.output_dt_s.
+  if (outputs.has("dt_s")) {
+    const double dt = outputs.number("dt_s");
+    if (dt > c.run.t_end_s - c.run.t_start_s)
+      issues.push_back(outputs.issue("dt_s", "the output interval (" + std::to_string(dt) + " s) exceeds the run (time.end_s = " +
+                                                 std::to_string(c.run.t_end_s) + " s); make it at most the run's length"));
+    else
+      c.run.output_dt_s = dt;
+  }
 
   // Channel groups: names from the fixed list, each once, at least one.
   const std::vector<std::string>& names = group_names();

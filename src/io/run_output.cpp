@@ -1,4 +1,4 @@
-// timeseries.csv and summary.json.
+// timeseries.csv / timeseries.h5 and summary.json.
 #include "quakerail/io/run_output.hpp"
 
 #include <algorithm>
@@ -13,12 +13,16 @@ namespace quakerail::io {
 TimeseriesWriter::TimeseriesWriter(const Case& c, const std::string& dir_path)
     : model_(c.model),
       eval_(c.model, c.sites, select_channels(all_channels(c.model, c.sites), c.outputs.groups)),
-      out_(dir_path + "/timeseries.csv") {
+      csv_(c.outputs.csv) {
   const model::Model& m = c.model;
-  if (!out_) throw std::runtime_error("cannot write " + dir_path + "/timeseries.csv");
-  out_ << "t_s";
-  for (const auto& ch : eval_.channels()) out_ << ',' << ch.name;
-  out_ << '\n';
+  if (csv_) {
+    out_.open(dir_path + "/timeseries.csv");
+    if (!out_) throw std::runtime_error("cannot write " + dir_path + "/timeseries.csv");
+    out_ << "t_s";
+    for (const auto& ch : eval_.channels()) out_ << ',' << ch.name;
+    out_ << '\n';
+  }
+  if (c.outputs.hdf5) h5_ = std::make_unique<Hdf5Series>(dir_path + "/timeseries.h5", eval_.channels(), c.name);
   if (!m.part_contacts.empty()) {
     const std::string dir = dir_path + "/";
     parts_out_.open(dir + "part_contacts.csv");
@@ -49,13 +53,16 @@ nlohmann::json TimeseriesWriter::part_contact_summary() const {
 void TimeseriesWriter::sample(double t, const double* y, const model::Modes& modes) {
   // Channel values at this instant (one RHS evaluation in the evaluator's own workspace).
   eval_.evaluate(t, y, modes);
-  // fmt's "{:.10g}" is printf's %.10g (what the stream's precision 10 gave), 5x faster.
-  line_.clear();
-  auto it = std::back_inserter(line_);
-  fmt::format_to(it, "{:.10g}", t);
-  for (double v : eval_.values()) fmt::format_to(it, ",{:.10g}", v);
-  line_ += '\n';
-  out_ << line_;
+  if (csv_) {
+    // fmt's "{:.10g}" is printf's %.10g (what the stream's precision 10 gave), 5x faster.
+    line_.clear();
+    auto it = std::back_inserter(line_);
+    fmt::format_to(it, "{:.10g}", t);
+    for (double v : eval_.values()) fmt::format_to(it, ",{:.10g}", v);
+    line_ += '\n';
+    out_ << line_;
+  }
+  if (h5_) h5_->append(t, eval_.values());
   for (size_t k = 0; k < eval_.workspace().pc_result.size(); ++k) {
     const contact::PartPairResult& r = eval_.workspace().pc_result[k];
     if (r.points_in_contact == 0) continue;
@@ -70,6 +77,14 @@ void TimeseriesWriter::sample(double t, const double* y, const model::Modes& mod
     out_.flush();
     parts_out_.flush();
   }
+}
+
+TimeseriesWriter::~TimeseriesWriter() = default;
+
+void TimeseriesWriter::flush() {
+  if (csv_) out_.flush();
+  if (parts_out_.is_open()) parts_out_.flush();
+  if (h5_) h5_->flush();
 }
 
 nlohmann::json solver_stats_json(const solve::SolverStats& s) {

@@ -94,3 +94,7 @@ quakerail_cli_exits(motion_negative_period 2 "periods: expected 0 < from < to \\
 quakerail_cli_exits(motion_missing_file 2 "/nonexistent.csv: error: cannot open" motion /nonexistent.csv)
 quakerail_cli_exits(synth_bad_target 2 "bad_target.csv:3:1: error: periods must increase strictly"
                     synth --target ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_target.csv -o ${CMAKE_CURRENT_BINARY_DIR}/bad_synth.csv)
+
+# HDF5 outputs read from Python (h5py): the docs example runs, every dataset equals the CSV.
+add_test(NAME cli.hdf5_python COMMAND ${CMAKE_COMMAND} -E chdir ${CMAKE_CURRENT_BINARY_DIR}
+         sh -c "rm -rf hdf5_run && $<TARGET_FILE:quakerail> run ${cases}/single_car_sine_2Hz.yaml -o hdf5_run --set time.end_s=0.6 --set outputs.format=both > /dev/null && /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/hdf5_python.py ${PROJECT_SOURCE_DIR}/docs/outputs.md hdf5_run")

@@ -11,3 +11,6 @@ quakerail_add_test(test_vehicle_files SOURCES test_vehicle_files.cpp LIBS quaker
 
 # Output channels (issue 18): Y/Q, dQ/Q, wheel lift, floor and section accelerations.
 quakerail_add_test(test_channels SOURCES test_channels.cpp LIBS quakerail_io)
+
+# Compact outputs (issue 18): the outputs block, HDF5 against CSV.
+quakerail_add_test(test_outputs SOURCES test_outputs.cpp LIBS quakerail_io fmt::fmt)

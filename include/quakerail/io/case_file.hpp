@@ -20,6 +20,8 @@ struct OutputOptions {
   std::vector<ChannelGroup> groups{ChannelGroup::Bodies, ChannelGroup::Section, ChannelGroup::Floor, ChannelGroup::Elements,
                                    ChannelGroup::Couplers, ChannelGroup::Wheels, ChannelGroup::Safety};
   double floor_height_m = 1.3;   // height of the carbody floor points above rail top [m]
+  bool csv = true;               // write timeseries.csv
+  bool hdf5 = false;             // write timeseries.h5
 };
 
 /// Everything a run needs, compiled from one case file.

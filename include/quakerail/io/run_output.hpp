@@ -3,6 +3,7 @@
 #pragma once
 
 #include <fstream>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -10,6 +11,7 @@
 
 #include "quakerail/io/case_file.hpp"
 #include "quakerail/io/channels.hpp"
+#include "quakerail/io/hdf5_writer.hpp"
 
 namespace quakerail::io {
 
@@ -19,20 +21,25 @@ namespace quakerail::io {
 /// and the force-weighted contact point in the track part's frame x_m, y_m, z_m.
 class TimeseriesWriter : public solve::Observer {
  public:
-  /// Writes `dir`/timeseries.csv with the channels of the case's output groups.
+  /// Writes `dir`/timeseries.csv and/or `dir`/timeseries.h5 (c.outputs.csv, c.outputs.hdf5) with
+  /// the channels of the case's output groups.
   TimeseriesWriter(const Case& c, const std::string& dir);
+  ~TimeseriesWriter() override;
   /// Pairs that touched at a sample: first and last time, largest normal force, in order of first
   /// contact (summary.json "part_contacts").
   nlohmann::json part_contact_summary() const;
   void sample(double t, const double* y, const model::Modes& modes) override;
   void event(const model::EventRecord& ev) override { events_.push_back(ev); }
-  void flush() { out_.flush(); }
+  /// Writes what is buffered (CSV rows, the HDF5 chunk being filled) and flushes the files.
+  void flush();
   long rows() const { return rows_; }
 
  private:
   const model::Model& model_;
   ChannelEvaluator eval_;
+  bool csv_ = true;
   std::ofstream out_;
+  std::unique_ptr<Hdf5Series> h5_;
   std::string line_;  // one formatted row, reused (no allocation per sample)
   std::vector<model::EventRecord> events_;
   long rows_ = 0;
