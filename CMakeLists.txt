@@ -58,6 +58,23 @@ set(QUAKERAIL_SOURCE_DIR "${CMAKE_SOURCE_DIR}")
 
 add_subdirectory(src)
 
+# Shared files (figure scripts, bundled cases and data), found by the program relative to itself
+# (quakerail::share_dir()): in the build tree through links to the source tree, installed under
+# <prefix>/share/quakerail. `cmake --install build --prefix DIR` gives DIR/bin/quakerail.
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/share/quakerail)
+foreach(d scripts cases)
+  file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${d} ${CMAKE_BINARY_DIR}/share/quakerail/${d} SYMBOLIC)
+endforeach()
+include(GNUInstallDirs)
+install(TARGETS quakerail RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY scripts/plot DESTINATION ${CMAKE_INSTALL_DATADIR}/quakerail/scripts
+        PATTERN __pycache__ EXCLUDE)
+install(FILES scripts/plot_work_precision.py scripts/study_report.py scripts/overturning_threshold.py
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/quakerail/scripts)
+install(DIRECTORY cases/ DESTINATION ${CMAKE_INSTALL_DATADIR}/quakerail/cases)
+install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
+
 if(QUAKERAIL_BUILD_TESTS)
   enable_testing()
   find_package(GTest 1.12 REQUIRED)

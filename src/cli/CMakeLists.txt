@@ -19,14 +19,14 @@ add_executable(quakerail
   build_info.cpp
   run_support.cpp
   run_command.cpp
+  check_command.cpp
   sweep_command.cpp
   plot_command.cpp
   compare_command.cpp
   geometry_command.cpp
   motion_command.cpp)
 target_compile_definitions(quakerail PRIVATE
-  QUAKERAIL_VERSION="${PROJECT_VERSION}"
-  QUAKERAIL_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
+  QUAKERAIL_VERSION="${PROJECT_VERSION}")
 set_source_files_properties(build_info.cpp PROPERTIES COMPILE_DEFINITIONS
   "QUAKERAIL_GIT_COMMIT=\"${QUAKERAIL_GIT_COMMIT}\";QUAKERAIL_BUILD_TYPE=\"${quakerail_build_type}\"")
 target_link_libraries(quakerail PRIVATE quakerail_io quakerail_study quakerail_compare quakerail_contact quakerail_excitation CLI11::CLI11 fmt::fmt quakerail_warnings)

@@ -7,11 +7,8 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "quakerail/common/share_dir.hpp"
 #include "quakerail/compare/compare.hpp"
-
-#ifndef QUAKERAIL_SCRIPTS_DIR
-#define QUAKERAIL_SCRIPTS_DIR "scripts"
-#endif
 
 namespace quakerail::cli {
 
@@ -56,7 +53,7 @@ void run_compare(const CompareArgs& a) {
                r.setting, r.wall_time_s, r.rhs_evals, r.steps, r.err_rel_lateral_mm, r.err_carbody_roll_rad,
                r.derailed ? fmt::format("derailed at {:.3f} s", r.derailment_time_s) : std::string("not derailed"));
   if (a.plot) {
-    const std::string cmd = fmt::format("/usr/bin/python3 {}/plot_work_precision.py {} {}", QUAKERAIL_SCRIPTS_DIR, csv, a.out_dir);
+    const std::string cmd = fmt::format("/usr/bin/python3 {}/scripts/plot_work_precision.py {} {}", share_dir(), csv, a.out_dir);
     if (std::system(cmd.c_str()) != 0) fmt::print(stderr, "warning: figure not made ({})\n", cmd);
   }
 }

@@ -1,4 +1,4 @@
-// `quakerail check`, `quakerail run` and `quakerail schema`.
+// `quakerail run` and `quakerail schema` (`check`: check_command.cpp).
 #include <fmt/core.h>
 
 #include <unistd.h>
@@ -137,19 +137,6 @@ void run_case(const RunArgs& a) {
 }
 
 }  // namespace
-
-void add_check_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("check", "validate a case file (exit 0 if valid, 2 with every error)");
-  auto file = std::make_shared<std::string>();
-  auto sets = std::make_shared<std::vector<std::string>>();
-  cmd->add_option("case", *file, "case file (YAML)")->required();
-  cmd->add_option("--set", *sets, "override a case key: KEY=VALUE (repeatable)");
-  cmd->callback([file, sets] {
-    const io::Case c = io::load_case(*file, *sets);
-    fmt::print("{}: valid ({} bodies, {} states, {} event functions)\n", *file, c.model.bodies.size(),
-               c.model.n_state(), c.model.n_roots);
-  });
-}
 
 void add_run_command(CLI::App& app) {
   auto* cmd = app.add_subcommand(

@@ -11,4 +11,3 @@ add_library(quakerail::railway ALIAS quakerail_railway)
 target_link_libraries(quakerail_railway
   PUBLIC quakerail_model quakerail_excitation quakerail_schema
   PRIVATE quakerail_warnings)
-target_compile_definitions(quakerail_railway PRIVATE QUAKERAIL_DATA_DIR="${PROJECT_SOURCE_DIR}/cases/data")

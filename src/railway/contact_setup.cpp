@@ -4,17 +4,14 @@
 #include <algorithm>
 #include <cmath>
 
+#include "quakerail/common/share_dir.hpp"
 #include "quakerail/model/rotation.hpp"
-
-#ifndef QUAKERAIL_DATA_DIR
-#define QUAKERAIL_DATA_DIR "cases/data"
-#endif
 
 namespace quakerail::railway {
 
 using contact::Side;
 
-std::string bundled_data_dir() { return QUAKERAIL_DATA_DIR; }
+std::string bundled_data_dir() { return share_dir() + "/cases/data"; }
 
 std::shared_ptr<const ContactSetup> build_contact_setup(const ContactParameters& p, const TrackParameters& track,
                                                         double wheel_radius_m) {

@@ -17,9 +17,7 @@ target_link_libraries(quakerail_study
   PUBLIC quakerail_io
   PRIVATE quakerail_excitation fmt::fmt Threads::Threads quakerail_warnings)
 
-# The figure scripts are found in the source tree (a `--scripts DIR` option overrides it).
-target_compile_definitions(quakerail_study PRIVATE
-  QUAKERAIL_PLOT_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts/plot")
+# The figure scripts are found through quakerail::share_dir() (a `--scripts DIR` option overrides it).
 
 # MPI is optional: without it `quakerail sweep` runs on local threads only.
 find_package(MPI COMPONENTS CXX)

@@ -11,9 +11,7 @@
 #include <set>
 #include <stdexcept>
 
-#ifndef QUAKERAIL_PLOT_SCRIPTS_DIR
-#define QUAKERAIL_PLOT_SCRIPTS_DIR "scripts/plot"
-#endif
+#include "quakerail/common/share_dir.hpp"
 
 extern char** environ;
 
@@ -21,7 +19,7 @@ namespace quakerail::study {
 
 namespace fs = std::filesystem;
 
-std::string default_plot_scripts_dir() { return QUAKERAIL_PLOT_SCRIPTS_DIR; }
+std::string default_plot_scripts_dir() { return share_dir() + "/scripts/plot"; }
 
 std::string default_python() { return fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3"; }
 

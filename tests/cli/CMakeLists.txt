@@ -98,3 +98,15 @@ quakerail_cli_exits(synth_bad_target 2 "bad_target.csv:3:1: error: periods must 
 # HDF5 outputs read from Python (h5py): the docs example runs, every dataset equals the CSV.
 add_test(NAME cli.hdf5_python COMMAND ${CMAKE_COMMAND} -E chdir ${CMAKE_CURRENT_BINARY_DIR}
          sh -c "rm -rf hdf5_run && $<TARGET_FILE:quakerail> run ${cases}/single_car_sine_2Hz.yaml -o hdf5_run --set time.end_s=0.6 --set outputs.format=both > /dev/null && /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/hdf5_python.py ${PROJECT_SOURCE_DIR}/docs/outputs.md hdf5_run")
+
+# `cmake --install`: the installed program finds its scripts and data (install.cmake).
+add_test(NAME cli.install_finds_scripts_and_data COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR}
+         -DSOURCE=${PROJECT_SOURCE_DIR} -DPREFIX=${CMAKE_CURRENT_BINARY_DIR}/install_prefix
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/install.cmake)
+# `check` validates study files: the bundled ones, and a typo in an override named at its study line.
+foreach(study fig09_single_car fig13_three_car fragility_demo_single_car)
+  add_test(NAME cli.check_study_${study} COMMAND quakerail check ${cases}/studies/${study}.yaml)
+  set_tests_properties(cli.check_study_${study} PROPERTIES PASS_REGULAR_EXPRESSION "valid study")
+endforeach()
+quakerail_cli_rejects(study_override_typo ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_study.yaml
+                      "bad_study.yaml:10:[0-9]+: error: derailment.lateral_limt_mm.*did you mean.*excitation_cases.typo")
