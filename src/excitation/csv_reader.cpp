@@ -124,8 +124,8 @@ GroundMotionRecord parse_csv_record(std::string_view text, const std::string& so
         const auto header_unit = unit_in_header(fields[1].text);
         if (header_unit && *header_unit != options.unit)
           fail(source, line.number, fields[1].column,
-               fmt::format("the header says the acceleration is in {} but the caller gave {}; "
-                           "give the unit of the file",
+               fmt::format("the header says the acceleration is in {} but the record is read as {} (the record's "
+                           "`unit` key: g or mps2); give the unit of the file",
                            to_string(*header_unit), unit_name));
       }
       continue;

@@ -99,7 +99,7 @@ std::vector<ExcitationCase> read_cases(const YAML::Node& n, Issues& is) {
   const std::string key = "excitation_cases";
   std::vector<ExcitationCase> cases;
   if (!n.IsMap() || n.size() == 0) {
-    is.add(n, key, "expected a map of named cases, each a list of KEY=VALUE overrides, e.g. {single_car: [], car1_only: [\"excitation.sections=[1]\"]}");
+    is.add(n, key, "expected a map of named cases, each a list of KEY=VALUE overrides, e.g. {single_car: [], car1_only: [\"train.excited_cars=[1]\", \"excitation.sine.start=tapered\"]}");
     return cases;
   }
   std::set<std::string> seen;

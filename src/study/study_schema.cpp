@@ -93,7 +93,7 @@ const Schema kStudySchema{
         any("frequencies_hz").doc("required without `suite`: frequencies [Hz]: a list `[0.5, 1.0]` or a range `{from: 0.5, step: 0.1, to: 3.0}` (both ends included)"),
         map("amplitude", &kAmplitudeSchema).doc("required without `suite`: amplitude grid and limit search"),
         map("suite", &kSuiteSchema).doc("a suite of records scaled to intensity levels instead of the sine sweep"),
-        any("excitation_cases").def("{base: []}").doc("named excitation cases, each a list of `KEY=VALUE` overrides: `{single_car: [], car1_only: [\"excitation.sections=[1]\"]}`"),
+        any("excitation_cases").def("{base: []}").doc("named excitation cases, each a list of `KEY=VALUE` overrides: `{single_car: [], car1_only: [\"train.excited_cars=[1]\", \"excitation.sine.start=tapered\"]}`"),
         string("frequency_key").def("excitation.sine.frequency_hz").doc("case key the sweep sets to the frequency in Hz"),
         string("amplitude_key").def("excitation.sine.amplitude_mm").doc("case key the sweep sets to the amplitude; in mm if it ends in `_mm`, in m if it ends in `_m`"),
         map("duration", &kDurationSchema).doc("end time of each run"),
