@@ -67,8 +67,9 @@ void add_compare_command(CLI::App& app) {
   cmd->add_option("-o,--out", a->out_dir, "output directory")->required();
   cmd->add_option("--schemes", a->schemes,
                   "comma-separated list of imex, erk, cd, dirk; each may carry solver-block overrides, "
-                  "e.g. imex:imex_table=ARK548L2SA or imex:split.kinematics=explicit:deduce_implicit_rhs=true");
-  cmd->add_option("--levels", a->levels, "tolerances / step sizes per scheme")->check(CLI::Range(1, 10));
+                  "e.g. imex:imex_table=ARK548L2SA or imex:split.kinematics=explicit:deduce_implicit_rhs=true")
+      ->capture_default_str();
+  cmd->add_option("--levels", a->levels, "tolerances / step sizes per scheme")->check(CLI::Range(1, 10))->capture_default_str();
   cmd->add_option("--reference-rtol", a->reference_rtol, "rtol of the imex reference run (atol scaled alike)")
       ->check(CLI::Range(1e-14, 1e-3));
   cmd->add_option("--rtol-loosest", a->rtol_loosest, "loosest rtol of the adaptive schemes (then /10, /100, ...)")

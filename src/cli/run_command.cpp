@@ -149,7 +149,7 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--set", a->sets, "override a case key: KEY=VALUE (repeatable)");
   cmd->add_flag("--vtk", a->vtk, "write a ParaView animation to OUTDIR/vtk/animation.pvd");
   cmd->add_flag("--force", a->force, "replace the outputs of a previous run in OUTDIR");
-  cmd->add_option("--vtk-dt", a->vtk_dt_s, "animation frame interval [s], > 0")->check(positive_seconds());
+  cmd->add_option("--vtk-dt", a->vtk_dt_s, "animation frame interval [s], > 0")->check(positive_seconds())->capture_default_str();
   cmd->callback([a] { run_case(*a); });
 }
 

@@ -7,7 +7,7 @@ namespace quakerail::io {
 namespace {
 
 const Schema kSineSchema{
-    "sine",
+    "motion sine",
     "N-cycle displacement sine d(t) = A sin(2 pi f (t - t0)) for t0 <= t <= t0 + N/f, else 0.",
     {
         enumeration("axis", {"x", "y", "z"}).def("y").doc("world axis of the displacement"),

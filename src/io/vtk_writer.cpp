@@ -5,9 +5,19 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <sstream>
 #include <stdexcept>
 
 #include "quakerail/model/dynamics.hpp"
+
+namespace {
+// frame_000012.vtp: zero-padded, so the frames sort by name in file browsers.
+std::string frame_name(int k) {
+  std::ostringstream s;
+  s << "frame_" << std::setw(6) << std::setfill('0') << k << ".vtp";
+  return s.str();
+}
+}  // namespace
 
 namespace quakerail::io {
 
@@ -52,7 +62,7 @@ void VtkWriter::sample(double t, const double* y, const model::Modes& modes) {
 
   // One piece per body: points in world axes, triangles, and the body index as cell data.
   const int frame = static_cast<int>(times_.size());
-  std::ofstream out(dir_ + "/frame_" + std::to_string(frame) + ".vtp");
+  std::ofstream out(dir_ + "/" + frame_name(frame));
   if (!out) throw std::runtime_error("cannot write VTK frame in " + dir_);
   out << std::setprecision(9);
   out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\" byte_order=\"LittleEndian\">\n<PolyData>\n";
@@ -81,7 +91,7 @@ void VtkWriter::write_index() const {
   out << std::setprecision(9);
   out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n<Collection>\n";
   for (size_t k = 0; k < times_.size(); ++k)
-    out << "<DataSet timestep=\"" << times_[k] << "\" file=\"frame_" << k << ".vtp\"/>\n";
+    out << "<DataSet timestep=\"" << times_[k] << "\" file=\"" << frame_name(static_cast<int>(k)) << "\"/>\n";
   out << "</Collection>\n</VTKFile>\n";
 }
 

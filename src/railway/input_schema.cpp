@@ -196,7 +196,7 @@ RailwaySchemas::RailwaySchemas() {
   }};
 
   // Excitation.
-  sine = {"sine", "N-cycle displacement sine of the section, d(t) = A sin(2 pi f (t - t0)) for t0 <= t <= t0 + N/f, else 0.", {
+  sine = {"excitation sine", "N-cycle displacement sine of the section, d(t) = A sin(2 pi f (t - t0)) for t0 <= t <= t0 + N/f, else 0.", {
       enumeration("axis", {"x", "y", "z"}).def("y").doc("track-frame axis of the displacement (y = lateral)"),
       number("frequency_hz", "Hz").min_exclusive(0).max(100).required().doc("frequency f"),
       number("amplitude_mm", "mm").min(-10000).max(10000).required().doc("displacement amplitude A (mm here, m inside)"),

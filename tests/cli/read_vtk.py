@@ -1,9 +1,11 @@
 """Opens a quakerail animation with VTK's own readers: the .pvd index and every frame it lists.
 
 Usage: /usr/bin/python3 read_vtk.py OUTDIR/vtk/animation.pvd EXPECTED_BODIES
-Checks that each frame parses, has one piece per body with triangles, and that the bodies move.
+Checks that each frame parses, has one piece per body with triangles, that the bodies move, and
+that the frame files are named frame_NNNNNN.vtp in order (zero-padded: they sort by name).
 """
 import os
+import re
 import sys
 import xml.etree.ElementTree as ET
 
@@ -12,6 +14,9 @@ import vtk
 pvd, expected_bodies = sys.argv[1], int(sys.argv[2])
 datasets = ET.parse(pvd).getroot().findall("./Collection/DataSet")
 assert len(datasets) >= 2, f"{pvd}: {len(datasets)} frames"
+names = [ds.get("file") for ds in datasets]
+assert all(re.fullmatch(r"frame_\d{6}\.vtp", n) for n in names), names[:3]
+assert names == sorted(names), "frame names do not sort in time order"
 bounds = []
 for ds in datasets:
     reader = vtk.vtkXMLPolyDataReader()
