@@ -30,7 +30,21 @@ from plot_common import plt
 
 
 def load(path):
-    """timeseries.csv -> (names, columns) with columns[name] a numpy array."""
+    """timeseries.csv or timeseries.h5 -> (names, columns) with columns[name] a numpy array."""
+    if path.endswith(".h5"):
+        import h5py  # Debian's python3-h5py; only needed for HDF5 outputs
+
+        with h5py.File(path, "r") as f:
+            names, col = ["t_s"], {"t_s": f["t_s"][:]}
+            for g in f:
+                if g == "t_s":
+                    continue
+                data = f[g][:]
+                for i, n in enumerate(f[g].attrs["columns"]):
+                    n = n.decode() if isinstance(n, bytes) else str(n)
+                    names.append(n)
+                    col[n] = data[:, i]
+        return names, col
     with open(path) as f:
         names = f.readline().strip().split(",")
     data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
@@ -76,7 +90,9 @@ def main():
 
     csv_path = os.path.join(a.run_dir, "timeseries.csv")
     if not os.path.exists(csv_path):
-        sys.exit(f"{csv_path}: not found")
+        csv_path = os.path.join(a.run_dir, "timeseries.h5")  # outputs.format: hdf5
+    if not os.path.exists(csv_path):
+        sys.exit(f"{os.path.join(a.run_dir, 'timeseries.csv')}: not found (nor timeseries.h5)")
     names, col = load(csv_path)
     if a.t_end is not None:
         keep = col["t_s"] <= a.t_end

@@ -27,11 +27,11 @@ void add_plot_command(CLI::App& app) {
     namespace fs = std::filesystem;
     const fs::path p(*dir);
     const bool results = fs::is_regular_file(p / "limits.csv") || fs::is_regular_file(p / "fragility.csv") || fs::is_regular_file(p / "timeseries.csv") ||
-                         fs::is_directory(p / "runs");
+                         fs::is_regular_file(p / "timeseries.h5") || fs::is_directory(p / "runs");
     if (!fs::is_directory(p) || !results) {
       InputIssue issue;
       issue.where = {*dir, 0, 0};
-      issue.message = fs::is_directory(p) ? "no results here (limits.csv, fragility.csv, timeseries.csv or runs/): give the output "
+      issue.message = fs::is_directory(p) ? "no results here (limits.csv, fragility.csv, timeseries.csv, timeseries.h5 or runs/): give the output "
                                              "folder of `quakerail run` or `quakerail sweep`"
                       : fs::exists(p) ? "not a folder: give the output folder of `quakerail run` or `quakerail sweep`"
                                       : "results folder not found";

@@ -67,17 +67,23 @@ std::vector<PlotJob> plot_jobs(const std::string& results_dir, const PlotOptions
 
   // Time histories of the folder itself and of every saved run below runs/.
   std::vector<fs::path> run_dirs;
-  if (fs::is_regular_file(dir / "timeseries.csv")) run_dirs.push_back(dir);
+  // A run folder holds timeseries.csv or (outputs.format: hdf5) timeseries.h5.
+  auto has_series = [](const fs::path& d) {
+    return fs::is_regular_file(d / "timeseries.csv") || fs::is_regular_file(d / "timeseries.h5");
+  };
+  if (has_series(dir)) run_dirs.push_back(dir);
   if (fs::is_directory(dir / "runs"))
     for (const auto& e : fs::recursive_directory_iterator(dir / "runs"))
-      if (e.is_regular_file() && e.path().filename() == "timeseries.csv") run_dirs.push_back(e.path().parent_path());
+      if (e.is_regular_file() && (e.path().filename() == "timeseries.csv" ||
+                                  (e.path().filename() == "timeseries.h5" && !fs::exists(e.path().parent_path() / "timeseries.csv"))))
+        run_dirs.push_back(e.path().parent_path());
   std::sort(run_dirs.begin() + (run_dirs.empty() || run_dirs.front() != dir ? 0 : 1), run_dirs.end());
   for (const auto& r : run_dirs)
     jobs.push_back({{opt.python, script("time_histories.py"), r.string(), "--out", (r / "figures").string(),
                      "--formats", opt.formats},
                     "time histories of " + r.string()});
 
-  if (jobs.empty()) throw std::runtime_error(results_dir + " has no limits.csv, fragility.csv or timeseries.csv");
+  if (jobs.empty()) throw std::runtime_error(results_dir + " has no limits.csv, fragility.csv, timeseries.csv or timeseries.h5");
   return jobs;
 }
 

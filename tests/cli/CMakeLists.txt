@@ -110,3 +110,6 @@ foreach(study fig09_single_car fig13_three_car fragility_demo_single_car)
 endforeach()
 quakerail_cli_rejects(study_override_typo ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_study.yaml
                       "bad_study.yaml:10:[0-9]+: error: derailment.lateral_limt_mm.*did you mean.*excitation_cases.typo")
+# A run written as HDF5 only is plotted from timeseries.h5 (time_histories.py reads it with h5py).
+add_test(NAME cli.plot_hdf5_only COMMAND ${CMAKE_COMMAND} -E chdir ${CMAKE_CURRENT_BINARY_DIR}
+         sh -c "rm -rf hdf5_only && $<TARGET_FILE:quakerail> run ${cases}/single_car_sine_2Hz.yaml -o hdf5_only --set time.end_s=0.3 --set outputs.format=hdf5 > /dev/null && test ! -e hdf5_only/timeseries.csv && $<TARGET_FILE:quakerail> plot hdf5_only && ls hdf5_only/figures/wheel_rail.png hdf5_only/figures/carbody.png")
