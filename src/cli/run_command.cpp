@@ -1,4 +1,4 @@
-// `quakerail check`, `quakerail run` and `quakerail schema`.
+// `quakerail run` and `quakerail schema` (`check`: check_command.cpp).
 #include <fmt/core.h>
 
 #include <unistd.h>
@@ -107,7 +107,7 @@ void run_case(const RunArgs& a) {
   solve::EquilibriumResult eq;
   if (c.start_from_equilibrium) eq = solve::solve_static_equilibrium(c.model, c.run.t_start_s, y0);
 
-  io::TimeseriesWriter writer(c.model, a.out_dir + "/timeseries.csv");
+  io::TimeseriesWriter writer(c, a.out_dir);
   std::unique_ptr<io::VtkWriter> vtk;
   if (a.vtk) vtk = std::make_unique<io::VtkWriter>(c.model, a.out_dir + "/vtk", a.vtk_dt_s);
   io::PostDerailmentObserver post(c.model, c.case_parts, a.out_dir + "/post_derailment.csv");
@@ -143,19 +143,6 @@ void run_case(const RunArgs& a) {
 
 }  // namespace
 
-void add_check_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("check", "validate a case file (exit 0 if valid, 2 with every error)");
-  auto file = std::make_shared<std::string>();
-  auto sets = std::make_shared<std::vector<std::string>>();
-  cmd->add_option("case", *file, "case file (YAML)")->required();
-  cmd->add_option("--set", *sets, "override a case key: KEY=VALUE (repeatable)");
-  cmd->callback([file, sets] {
-    const io::Case c = io::load_case(*file, *sets);
-    fmt::print("{}: valid ({} bodies, {} states, {} event functions)\n", *file, c.model.bodies.size(),
-               c.model.n_state(), c.model.n_roots);
-  });
-}
-
 void add_run_command(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "run", "run a case; writes OUTDIR/summary.json, OUTDIR/timeseries.csv and OUTDIR/resolved_case.yaml");
@@ -167,7 +154,7 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--set", a->sets, "override a case key: KEY=VALUE (repeatable)");
   cmd->add_flag("--vtk", a->vtk, "write a ParaView animation to OUTDIR/vtk/animation.pvd");
   cmd->add_flag("--force", a->force, "replace the outputs of a previous run in OUTDIR");
-  cmd->add_option("--vtk-dt", a->vtk_dt_s, "animation frame interval [s], > 0")->check(positive_seconds());
+  cmd->add_option("--vtk-dt", a->vtk_dt_s, "animation frame interval [s], > 0")->check(positive_seconds())->capture_default_str();
   cmd->callback([a] { run_case(*a); });
 }
 

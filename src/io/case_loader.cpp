@@ -12,6 +12,7 @@
 #include "quakerail/railway/train.hpp"
 
 #include "quakerail/io/case_file.hpp"
+#include "output_options.hpp"
 #include "parts_input.hpp"
 
 namespace quakerail::io {
@@ -358,12 +359,15 @@ Case build_case(const Document& doc) {
   int dynamic = 0;
   for (const auto& b : c.model.bodies) dynamic += b.kind != model::BodyKind::Prescribed;
   if (dynamic == 0 && chk.issues.empty()) chk.add(root.issue("bodies", "at least one body must be free or a wheelset"));
+  // Outputs: channel groups and the sites of the derived channels.
+  read_outputs(doc, root, c, chk.issues);
   chk.finish();
   try {
     model::compile(c.model);
   } catch (const model::PartOverlapError& e) {
     throw InputError(part_overlap_issue(root, e.vehicle_part, e.track_part, e.what()));
   }
+  c.sites = railway_channel_sites(c.model, c.outputs.floor_height_m);
   return c;
 }
 

@@ -1,29 +1,19 @@
-// Run outputs: timeseries.csv (first column t_s, then named channels with units in the names)
-// written as the run goes, and summary.json with status, solver statistics, events and failure.
+// Run outputs: timeseries.csv (first column t_s, then the channels of the selected groups,
+// quakerail/io/channels.hpp, with units in the names) written as the run goes, and summary.json with status, solver statistics, events and failure.
 #pragma once
 
 #include <fstream>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "quakerail/io/case_file.hpp"
+#include "quakerail/io/channels.hpp"
+#include "quakerail/io/hdf5_writer.hpp"
 
 namespace quakerail::io {
-
-/// One output column: its name (with unit) and where its value comes from.
-struct Channel {
-  enum class Source { BodyQ, PrescribedDisp, SpringForce, SpringStroke, MlForce, MlStroke, WdForce, WdStroke, WdActive, CouplerForce1, CouplerForce2, CouplerBar, CouplerStroke, WheelRailDy, WheelRailDz, WheelRailNormal,
-                      WheelRailLateral, WheelFlange, WheelSlabNormal };
-  std::string name;
-  Source source;
-  int index = 0;      // body or element index
-  int component = 0;  // axis or generalized coordinate
-};
-
-/// The default channels of a model: every body's pose, every element's force and stroke.
-std::vector<Channel> default_channels(const model::Model& m);
 
 /// Streams samples to CSV (flushed every few rows, so a failed or killed run keeps them). With part
 /// contacts, also part_contacts.csv beside it: one row per sample and pair in contact (long format,
@@ -31,21 +21,25 @@ std::vector<Channel> default_channels(const model::Model& m);
 /// and the force-weighted contact point in the track part's frame x_m, y_m, z_m.
 class TimeseriesWriter : public solve::Observer {
  public:
-  TimeseriesWriter(const model::Model& m, const std::string& path);
+  /// Writes `dir`/timeseries.csv and/or `dir`/timeseries.h5 (c.outputs.csv, c.outputs.hdf5) with
+  /// the channels of the case's output groups.
+  TimeseriesWriter(const Case& c, const std::string& dir);
+  ~TimeseriesWriter() override;
   /// Pairs that touched at a sample: first and last time, largest normal force, in order of first
   /// contact (summary.json "part_contacts").
   nlohmann::json part_contact_summary() const;
   void sample(double t, const double* y, const model::Modes& modes) override;
   void event(const model::EventRecord& ev) override { events_.push_back(ev); }
-  void flush() { out_.flush(); }
+  /// Writes what is buffered (CSV rows, the HDF5 chunk being filled) and flushes the files.
+  void flush();
   long rows() const { return rows_; }
 
  private:
   const model::Model& model_;
-  std::vector<Channel> channels_;
-  model::Workspace ws_;
-  std::vector<double> ydot_;
+  ChannelEvaluator eval_;
+  bool csv_ = true;
   std::ofstream out_;
+  std::unique_ptr<Hdf5Series> h5_;
   std::string line_;  // one formatted row, reused (no allocation per sample)
   std::vector<model::EventRecord> events_;
   long rows_ = 0;
