@@ -51,8 +51,11 @@ void check_study(const std::string& path, const std::vector<std::string>& sets) 
         }
         issues.push_back(std::move(i));
       }
-      issues.push_back({{s.file, 0, 0}, "excitation_cases." + c.name,
-                        "the base case " + s.base_case + " with the overrides of this excitation case is not valid (above)"});
+      InputIssue whole;  // (built field by field: GCC 12 warns on the brace form, -Wmaybe-uninitialized)
+      whole.where.file = s.file;
+      whole.key = "excitation_cases." + c.name;
+      whole.message = "the base case " + s.base_case + " with the overrides of this excitation case is not valid (above)";
+      issues.push_back(std::move(whole));
     }
   }
   if (!issues.empty()) throw InputError(std::move(issues));

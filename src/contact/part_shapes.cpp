@@ -144,15 +144,78 @@ std::shared_ptr<const TrackPart> compile_track_part(TrackPartSpec spec) {
     part->box_min = Vec3(lo.x(), lo.y(), spec.from_m);
     part->box_max = Vec3(hi.x(), hi.y(), spec.to_m);
   }
+  // Edges of the (counter-clockwise) cross-section, their normals, and runs of kRun edges.
+  const auto& v = spec.section.vertices;
+  const int n = static_cast<int>(v.size());
+  SectionEdges& E = part->edges;
+  for (int i = 0; i < n; ++i) {
+    const Vec2 e = v[(i + 1) % n] - v[i];
+    E.start.push_back(v[i]);
+    E.dir.push_back(e);
+    E.inv_length2.push_back(1.0 / e.squaredNorm());
+    E.normal.push_back(Vec2(e.y(), -e.x()).normalized());
+  }
+  for (int i = 0; i < n; ++i) E.vertex_normal.push_back(E.normal[(i + n - 1) % n] + E.normal[i]);
+  for (int first = 0; first < n; first += SectionEdges::kRun) {
+    Vec2 rlo = v[first], rhi = rlo;
+    for (int i = first; i < std::min(n, first + SectionEdges::kRun); ++i) {
+      const Vec2& b = v[(i + 1) % n];
+      rlo = rlo.cwiseMin(v[i]).cwiseMin(b);
+      rhi = rhi.cwiseMax(v[i]).cwiseMax(b);
+    }
+    E.run_lo.push_back(rlo);
+    E.run_hi.push_back(rhi);
+  }
   part->spec = std::move(spec);
   return part;
+}
+
+SectionDistance section_distance(const SectionEdges& E, const Vec2& p) {
+  const int n = static_cast<int>(E.start.size());
+  const int runs = static_cast<int>(E.run_lo.size());
+  double best = std::numeric_limits<double>::infinity(), best_t = 0.0;
+  int best_edge = 0;
+  auto scan = [&](int r) {
+    for (int i = r * SectionEdges::kRun, end = std::min(n, i + SectionEdges::kRun); i < end; ++i) {
+      const Vec2 ap = p - E.start[i];
+      const double t = std::clamp(ap.dot(E.dir[i]) * E.inv_length2[i], 0.0, 1.0);
+      const double d2 = (ap - t * E.dir[i]).squaredNorm();
+      if (d2 < best) best = d2, best_t = t, best_edge = i;
+    }
+  };
+  auto box_d2 = [&](int r) {
+    const Vec2 d = (E.run_lo[r] - p).cwiseMax(p - E.run_hi[r]).cwiseMax(0.0);
+    return d.squaredNorm();
+  };
+  // The run whose box is nearest first (a good bound), then every run that could hold a nearer edge.
+  int first = 0;
+  double first_d2 = box_d2(0);
+  for (int r = 1; r < runs; ++r) {
+    const double d2 = box_d2(r);
+    if (d2 < first_d2) first_d2 = d2, first = r;
+  }
+  scan(first);
+  for (int r = 0; r < runs; ++r)
+    if (r != first && box_d2(r) < best) scan(r);
+  // Sign from the nearest feature: the edge's normal inside it, a vertex's pseudo-normal at it.
+  const int i = best_edge;
+  const Vec2 c = E.start[i] + best_t * E.dir[i];
+  const double side = best_t <= 0.0 ? (p - c).dot(E.vertex_normal[i])
+                      : best_t >= 1.0 ? (p - c).dot(E.vertex_normal[(i + 1) % n])
+                                      : (p - c).dot(E.normal[i]);
+  SectionDistance out;
+  const double d = std::sqrt(best);
+  const bool inside = side < 0.0;
+  out.distance = inside ? -d : d;
+  out.normal = d > 1e-12 ? (inside ? Vec2((c - p) / d) : Vec2((p - c) / d)) : E.normal[i];
+  return out;
 }
 
 PartDistance track_part_distance(const TrackPart& part, const Vec3& p) {
   const TrackPartSpec& s = part.spec;
   const bool x_axis = s.axis == ExtrusionAxis::X;
   const double along = x_axis ? p.x() : p.z();
-  const SectionDistance sd = section_distance(s.section, x_axis ? Vec2(p.y(), p.z()) : Vec2(p.x(), p.y()));
+  const SectionDistance sd = section_distance(part.edges, x_axis ? Vec2(p.y(), p.z()) : Vec2(p.x(), p.y()));
   const double d_lo = s.from_m - along, d_hi = along - s.to_m;
   PartDistance out;
   if (sd.distance >= d_lo && sd.distance >= d_hi) {

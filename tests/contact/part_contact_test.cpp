@@ -149,3 +149,45 @@ TEST(PartPair, PointLawAndBroadPhase) {
   evaluate_part_pair(box, *plane, law, broad, m, z, ws, res);
   EXPECT_EQ(ws.queries, 3);
 }
+
+TEST(CrossSection, EdgeRunsGiveTheBruteForceDistanceOnConcaveSections) {
+  // A comb (concave, 40 edges: runs of 8 matter) and an L-shaped guard; points on a grid around
+  // and inside, on vertices and edges. The compiled query must equal the brute force scan.
+  std::vector<Vec2> comb;
+  for (int k = 0; k < 10; ++k) {
+    comb.emplace_back(0.1 * k, 0.0);
+    comb.emplace_back(0.1 * k + 0.05, 0.0);
+  }
+  comb.emplace_back(1.0, 0.0);
+  comb.emplace_back(1.0, 0.3);
+  for (int k = 9; k >= 0; --k) {
+    comb.emplace_back(0.1 * k + 0.07, 0.3);
+    comb.emplace_back(0.1 * k + 0.05, 0.1);
+    comb.emplace_back(0.1 * k + 0.03, 0.3);
+  }
+  const std::vector<CrossSection> sections = {
+      make_cross_section(comb),
+      make_cross_section({{0.50, 0.0}, {0.62, 0.0}, {0.62, 0.194}, {0.59, 0.194}, {0.59, 0.02}, {0.50, 0.02}}),
+      circle_section(0.2, -0.1, 0.26)};
+  for (const CrossSection& cs : sections) {
+    TrackPartSpec spec;
+    spec.name = "s";
+    spec.section = cs;
+    const auto part = compile_track_part(spec);
+    std::vector<Vec2> probes = cs.vertices;
+    for (size_t i = 0; i < cs.vertices.size(); ++i)
+      probes.push_back(0.5 * (cs.vertices[i] + cs.vertices[(i + 1) % cs.vertices.size()]));
+    for (int i = -30; i <= 30; ++i)
+      for (int j = -30; j <= 30; ++j) probes.emplace_back(0.5 + 0.037 * i, 0.1 + 0.023 * j);
+    int inside = 0;
+    for (const Vec2& p : probes) {
+      const SectionDistance ref = section_distance(cs, p), fast = section_distance(part->edges, p);
+      ASSERT_NEAR(fast.distance, ref.distance, 1e-12) << p.transpose();
+      if (std::abs(ref.distance) > 1e-9) {
+        EXPECT_LT((fast.normal - ref.normal).norm(), 1e-9) << p.transpose();
+      }
+      inside += ref.distance < 0;
+    }
+    EXPECT_GT(inside, 0);
+  }
+}

@@ -22,3 +22,8 @@ quakerail_add_test(test_derailment_criteria SOURCES test_derailment_criteria.cpp
 # flagship car on the structure after it derails.
 quakerail_add_test(test_part_contact_railway SOURCES test_part_contact_railway.cpp LIBS quakerail_io quakerail_railway quakerail_solve)
 target_include_directories(test_part_contact_railway PRIVATE ${PROJECT_SOURCE_DIR}/tests/solve)
+
+# Countermeasures (issue 16): each device stops a pushed wheelset where its geometry says; on the
+# derailing input no device lets the car go farther than none.
+quakerail_add_test(test_countermeasures SOURCES test_countermeasures.cpp LIBS quakerail_io quakerail_railway quakerail_solve)
+target_include_directories(test_countermeasures PRIVATE ${PROJECT_SOURCE_DIR}/tests/solve)

@@ -75,10 +75,22 @@ struct TrackPartSpec {
   double strip_cover_above_m = 1e300;
 };
 
+/// A cross-section's edges prepared for distance queries: per edge its start, direction, 1/|e|^2
+/// and outward normal, per vertex the sum of its two edges' normals (its pseudo-normal, which
+/// gives the inside/outside sign when a vertex is the nearest feature), and runs of kRun edges
+/// with their bounding boxes, so a query skips the runs farther than the best edge found.
+struct SectionEdges {
+  static constexpr int kRun = 8;
+  std::vector<Vec2> start, dir, normal, vertex_normal;
+  std::vector<double> inv_length2;
+  std::vector<Vec2> run_lo, run_hi;
+};
+
 /// A compiled track part (immutable).
 struct TrackPart {
   TrackPartSpec spec;
   Vec3 box_min = Vec3::Zero(), box_max = Vec3::Zero();  ///< bounds in the part frame [m]
+  SectionEdges edges;
 };
 std::shared_ptr<const TrackPart> compile_track_part(TrackPartSpec spec);
 
@@ -188,6 +200,10 @@ void evaluate_part_pair(const VehiclePart& vehicle, const TrackPart& track, cons
 /// Smallest signed distance of any point of `vehicle` at pose X (P_V in P_T) to `track` [m],
 /// ignoring strip-covered points where the part is strip-covered (for the reference-pose check).
 double part_clearance(const VehiclePart& vehicle, const TrackPart& track, const Pose& X);
+
+/// The same from a compiled part's edges (what track_part_distance uses): equal to the above to
+/// rounding, cost proportional to the edges near the point rather than to all of them.
+SectionDistance section_distance(const SectionEdges& edges, const Vec2& p);
 
 /// Signed distance of a point (part frame) to a track part (negative inside) [m] and the outward
 /// normal of the face that decides it. Exposed for tests.
