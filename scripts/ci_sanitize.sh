@@ -20,5 +20,5 @@ export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
 # Each integrates the full single car with contact for seconds of simulated time: 70-130 s each
 # under ASan on this machine (2-3 s in the release build), and their code paths are run by the shorter
 # single-car tests (derailing, not derailing, equilibrium) and cli.deterministic_single_car.
-kSlowUnderAsan='(SingleCar\.(DerailedWheelEndsOnTheSlab|DerailmentConvergesWithTolerance|QuasiStaticOverturningAtBOverH|JacobianReuseOnRetrySavesJacobiansAndKeepsTheDerailment)|DerailmentCriteria\.OverturnedCarEndsTheRunWhenItLeavesTheStructure|PartContactRailway\.FlagshipCarStaysOnTheStructureAfterItDerails)$'
+kSlowUnderAsan='(SingleCar\.(DerailedWheelEndsOnTheSlab|DerailmentConvergesWithTolerance|QuasiStaticOverturningAtBOverH|JacobianReuseOnRetrySavesJacobiansAndKeepsTheDerailment)|DerailmentCriteria\.OverturnedCarEndsTheRunWhenItLeavesTheStructure|PartContactRailway\.FlagshipCarStaysOnTheStructureAfterItDerails|Countermeasures\.NoDeviceLetsTheDerailedCarGoFartherThanNone)$'
 ctest --test-dir build-asan --output-on-failure -j "$(nproc)" -E "$kSlowUnderAsan" "$@"

@@ -1,0 +1,47 @@
+# Three-car version of guard.yaml (the same device and input on a coupled set of three cars,
+# every car's section excited in phase).
+# Countermeasures against the post-derailment deviation (docs/countermeasures.md): the reference
+# single car and the same derailing input in every case of this folder, differing only in the
+# device (none, guard, l_guide, stopper). Input: five periods of a 2 Hz / 80 mm lateral sine of the
+# viaduct (1.29 g), which derails the car by flange climb at 0.45 s and throws it sideways (without
+# a device the wheelsets reach 0.32 m from the track centre line at 1.08 s and come to rest 0.21 m
+# off it, wheels on the slab). The flagship 0.5 Hz / 520 mm input derails by rocking and tips the
+# car over the rail instead; docs/countermeasures.md reports the devices on both.
+# Device dimensions are assumed (labelled below; docs/countermeasures.md gives the reasoning and
+# the published facts, docs/reference_data.md "Countermeasures in service"). Frames: track parts in
+# the section frame (origin on the slab top at the track centre line; rail top at z = 0.204 m),
+# vehicle parts in their body's frame (wheelset: origin on the axle, rail top at z = -0.43 m;
+# bogie: origin at its centre of mass, rail top at z = -0.51 m).
+# Outcome: summary.json post_derailment (max_lateral_deviation_m, device forces).
+case:
+  name: countermeasure_guard_three_car
+  description: "three coupled cars (every section excited), 2 Hz / 80 mm lateral sine (derails, thrown sideways), 5 s; device: derailment prevention guard inside each rail (JR Central / JR West type)"
+time:
+  end_s: 5.0
+  output_dt_s: 0.01
+solver:
+  scheme: imex
+  rtol: 1.0e-4
+  atol_position_m: 1.0e-6
+  atol_velocity_mps: 1.0e-4
+  atol_internal: 1.0e-7
+vehicle: {file: ../data/vehicles/shinkansen_reference.yaml}
+track: {}
+excitation:
+  sine: {axis: y, frequency_hz: 2.0, amplitude_mm: 80, cycles: 5, start_s: 0.0}
+contact: {}
+derailment: {lateral_limit_mm: 70, drop_limit_mm: 50}
+train:
+  cars: 3
+parts:
+  track:
+    # Steel angle inside each rail, its working face 60 mm inboard of the wheel's back face
+    # (back-to-back 1360 mm: back faces at |y| = 0.68 m), 30 mm web, top 10 mm below the rail top,
+    # foot 0.12 m wide on the slab; all assumed. Fastened rigidly to the slab (its compliance is
+    # the steel/steel contact law's).
+    - name: guard_left
+      material: steel
+      section_yz_m: [0.50, 0.0, 0.62, 0.0, 0.62, 0.194, 0.59, 0.194, 0.59, 0.02, 0.50, 0.02]
+    - name: guard_right
+      material: steel
+      section_yz_m: [-0.50, 0.0, -0.50, 0.02, -0.59, 0.02, -0.59, 0.194, -0.62, 0.194, -0.62, 0.0]
