@@ -27,8 +27,14 @@ SourceLocation find_in_file(const std::string& path, const std::string& text) {
   std::ifstream in(path);
   std::string line;
   for (int n = 1; std::getline(in, line); ++n)
-    if (const size_t at = line.find(text); at != std::string::npos) return {path, n, static_cast<int>(at) + 1};
-  return {};
+    if (const size_t at = line.find(text); at != std::string::npos) {
+      SourceLocation where;
+      where.file = path;
+      where.line = n;
+      where.column = static_cast<int>(at) + 1;
+      return where;
+    }
+  return SourceLocation();
 }
 
 void check_study(const std::string& path, const std::vector<std::string>& sets) {
@@ -51,8 +57,11 @@ void check_study(const std::string& path, const std::vector<std::string>& sets) 
         }
         issues.push_back(std::move(i));
       }
-      issues.push_back({{s.file, 0, 0}, "excitation_cases." + c.name,
-                        "the base case " + s.base_case + " with the overrides of this excitation case is not valid (above)"});
+      InputIssue named;
+      named.where.file = s.file;
+      named.key = "excitation_cases." + c.name;
+      named.message = "the base case " + s.base_case + " with the overrides of this excitation case is not valid (above)";
+      issues.push_back(std::move(named));
     }
   }
   if (!issues.empty()) throw InputError(std::move(issues));

@@ -46,7 +46,7 @@ void prepare_output_dir(const std::string& dir, bool force) {
                           "timeseries.csv); choose a new folder, or pass --force to replace them");
     if (used)
       for (const char* own : {"summary.json", "summary.json.tmp", "timeseries.csv", "timeseries.h5", "part_contacts.csv",
-                              "resolved_case.yaml", "figures", "vtk"}) {
+                              "resolved_case.yaml", "figures", "vtk", "checkpoints"}) {
         fs::remove_all(p / own, ec);
         if (ec) bad_output_dir(dir, "--force: cannot remove " + (p / own).string() + ": " + ec.message());
       }

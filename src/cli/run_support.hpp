@@ -20,7 +20,8 @@ const std::vector<std::string>& command_line();
 /// Makes `dir` ready for a run's outputs. Throws InputError (exit 2) if it is a file, cannot be
 /// created or is not writable, or holds a previous run's outputs (summary.json, timeseries.csv or .h5)
 /// and `force` is false; with `force`, removes quakerail's own outputs there (summary.json,
-/// timeseries.csv, timeseries.h5, part_contacts.csv, resolved_case.yaml, figures/, vtk/) and nothing else.
+/// timeseries.csv, timeseries.h5, part_contacts.csv, resolved_case.yaml, figures/, vtk/,
+/// checkpoints/) and nothing else.
 void prepare_output_dir(const std::string& dir, bool force);
 
 /// Installs SIGINT and SIGTERM handlers that only set a flag (a second signal kills as usual);

@@ -4,6 +4,7 @@ add_library(quakerail_io STATIC
   case_schema.cpp
   case_loader.cpp
   channels.cpp
+  checkpoint.cpp
   output_options.cpp
   hdf5_writer.cpp
   provenance.cpp

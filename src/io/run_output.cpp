@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <iterator>
 #include <stdexcept>
 
@@ -77,6 +78,45 @@ void TimeseriesWriter::sample(double t, const double* y, const model::Modes& mod
     out_.flush();
     parts_out_.flush();
   }
+}
+
+TimeseriesWriter::TimeseriesWriter(const Case& c, const std::string& dir_path, const WriterState& resume)
+    : model_(c.model),
+      eval_(c.model, c.sites, select_channels(all_channels(c.model, c.sites), c.outputs.groups)),
+      csv_(true),
+      rows_(resume.rows) {
+  if (c.outputs.hdf5 || !c.outputs.csv)
+    throw std::runtime_error("resuming a run needs outputs.format: csv (HDF5 outputs are not resumed)");
+  const std::string csv = dir_path + "/timeseries.csv", parts = dir_path + "/part_contacts.csv";
+  std::filesystem::resize_file(csv, resume.csv_bytes);
+  out_.open(csv, std::ios::app);
+  if (!out_) throw std::runtime_error("cannot append to " + csv);
+  if (!c.model.part_contacts.empty()) {
+    std::filesystem::resize_file(parts, resume.parts_bytes);
+    parts_out_.open(parts, std::ios::app);
+    if (!parts_out_) throw std::runtime_error("cannot append to " + parts);
+    pc_first_s_ = resume.pc_first_s;
+    pc_last_s_ = resume.pc_last_s;
+    pc_peak_N_ = resume.pc_peak_N;
+    if (pc_first_s_.size() != c.model.part_contacts.size()) throw std::runtime_error("checkpoint: part-contact count differs");
+  }
+}
+
+void TimeseriesWriter::checkpoint(const solve::ResumePoint&) {
+  flush();
+  eval_.reset();
+}
+
+WriterState TimeseriesWriter::state() {
+  flush();
+  WriterState s;
+  s.rows = rows_;
+  s.csv_bytes = csv_ ? static_cast<std::uintmax_t>(out_.tellp()) : 0;
+  s.parts_bytes = parts_out_.is_open() ? static_cast<std::uintmax_t>(parts_out_.tellp()) : 0;
+  s.pc_first_s = pc_first_s_;
+  s.pc_last_s = pc_last_s_;
+  s.pc_peak_N = pc_peak_N_;
+  return s;
 }
 
 TimeseriesWriter::~TimeseriesWriter() = default;

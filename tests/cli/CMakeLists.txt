@@ -113,3 +113,14 @@ quakerail_cli_rejects(study_override_typo ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_s
 # A run written as HDF5 only is plotted from timeseries.h5 (time_histories.py reads it with h5py).
 add_test(NAME cli.plot_hdf5_only COMMAND ${CMAKE_COMMAND} -E chdir ${CMAKE_CURRENT_BINARY_DIR}
          sh -c "rm -rf hdf5_only && $<TARGET_FILE:quakerail> run ${cases}/single_car_sine_2Hz.yaml -o hdf5_only --set time.end_s=0.3 --set outputs.format=hdf5 > /dev/null && test ! -e hdf5_only/timeseries.csv && $<TARGET_FILE:quakerail> plot hdf5_only && ls hdf5_only/figures/wheel_rail.png hdf5_only/figures/carbody.png")
+# Checkpoints (issue 18, item 6): a resumed run gives the uninterrupted run's time series byte for byte.
+add_test(NAME cli.resume_from_checkpoint COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:quakerail>
+         -DCASE=${cases}/single_car_sine_2Hz.yaml -DOUT=${CMAKE_CURRENT_BINARY_DIR}/resume
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/resume.cmake)
+add_test(NAME cli.resume_without_checkpoint COMMAND ${CMAKE_COMMAND} -E chdir ${CMAKE_CURRENT_BINARY_DIR}
+         sh -c "rm -rf no_cp && $<TARGET_FILE:quakerail> run ${cases}/two_body_stopper_damper.yaml -o no_cp > /dev/null; $<TARGET_FILE:quakerail> run --resume no_cp; test $? -eq 2 && echo exit-2")
+add_test(NAME cli.resume_with_a_case COMMAND ${CMAKE_COMMAND} -E chdir ${CMAKE_CURRENT_BINARY_DIR}
+         sh -c "$<TARGET_FILE:quakerail> run ${cases}/two_body_stopper_damper.yaml --resume no_cp; test $? -eq 2 && echo exit-2")
+set_tests_properties(cli.resume_with_a_case PROPERTIES DEPENDS cli.resume_without_checkpoint)
+set_tests_properties(cli.resume_without_checkpoint PROPERTIES PASS_REGULAR_EXPRESSION "no checkpoint in.*exit-2")
+set_tests_properties(cli.resume_with_a_case PROPERTIES PASS_REGULAR_EXPRESSION "give no case file.*exit-2")

@@ -91,6 +91,8 @@ class ChannelEvaluator {
   const std::vector<Channel>& channels() const { return channels_; }
   /// The workspace of the last evaluation (element and contact results at that time).
   const model::Workspace& workspace() const { return ws_; }
+  /// A fresh workspace (no contact caches from earlier evaluations), as at construction.
+  void reset() { ws_ = model::Workspace(model_); }
 
  private:
   double value(const Channel& c, double t, const double* y, const model::Modes& modes) const;

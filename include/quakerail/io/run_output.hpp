@@ -11,6 +11,7 @@
 
 #include "quakerail/io/case_file.hpp"
 #include "quakerail/io/channels.hpp"
+#include "quakerail/io/checkpoint.hpp"
 #include "quakerail/io/hdf5_writer.hpp"
 
 namespace quakerail::io {
@@ -24,12 +25,19 @@ class TimeseriesWriter : public solve::Observer {
   /// Writes `dir`/timeseries.csv and/or `dir`/timeseries.h5 (c.outputs.csv, c.outputs.hdf5) with
   /// the channels of the case's output groups.
   TimeseriesWriter(const Case& c, const std::string& dir);
+  /// Continues the outputs of a checkpointed run in `dir`: the files are cut back to where they
+  /// were at the checkpoint and appended to (CSV only; throws for HDF5 outputs).
+  TimeseriesWriter(const Case& c, const std::string& dir, const WriterState& resume);
   ~TimeseriesWriter() override;
   /// Pairs that touched at a sample: first and last time, largest normal force, in order of first
   /// contact (summary.json "part_contacts").
   nlohmann::json part_contact_summary() const;
   void sample(double t, const double* y, const model::Modes& modes) override;
   void event(const model::EventRecord& ev) override { events_.push_back(ev); }
+  /// At a checkpoint: flushes and starts the channel evaluation afresh (as a resumed run does).
+  void checkpoint(const solve::ResumePoint& p) override;
+  /// How far the files are written (after flush()), for a checkpoint.
+  WriterState state();
   /// Writes what is buffered (CSV rows, the HDF5 chunk being filled) and flushes the files.
   void flush();
   long rows() const { return rows_; }

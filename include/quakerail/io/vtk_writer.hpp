@@ -42,6 +42,9 @@ class ObserverFan : public solve::Observer {
   void event(const model::EventRecord& ev) override {
     for (auto* o : observers_) o->event(ev);
   }
+  void checkpoint(const solve::ResumePoint& p) override {
+    for (auto* o : observers_) o->checkpoint(p);
+  }
 
  private:
   std::vector<solve::Observer*> observers_;
