@@ -45,8 +45,8 @@ void prepare_output_dir(const std::string& dir, bool force) {
       bad_output_dir(dir, "the folder '" + dir + "' holds the outputs of a previous run (summary.json or "
                           "timeseries.csv); choose a new folder, or pass --force to replace them");
     if (used)
-      for (const char* own : {"summary.json", "summary.json.tmp", "timeseries.csv", "timeseries.h5", "part_contacts.csv", "post_derailment.csv",
-                              "resolved_case.yaml", "figures", "vtk"}) {
+      for (const char* own : {"summary.json", "summary.json.tmp", "timeseries.csv", "timeseries.h5", "part_contacts.csv",
+                              "post_derailment.csv", "resolved_case.yaml", "figures", "vtk", "checkpoints"}) {
         fs::remove_all(p / own, ec);
         if (ec) bad_output_dir(dir, "--force: cannot remove " + (p / own).string() + ": " + ec.message());
       }

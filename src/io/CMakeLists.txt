@@ -7,6 +7,7 @@ add_library(quakerail_io STATIC
   parts_input.cpp
   post_derailment.cpp
   channels.cpp
+  checkpoint.cpp
   output_options.cpp
   hdf5_writer.cpp
   provenance.cpp
