@@ -54,7 +54,7 @@ void write_checkpoint(const std::string& path, const Checkpoint& c) {
   j["checkpoint_every_s"] = c.checkpoint_every_s;
   j["y"] = p.y;
   j["modes"] = {{"ml_segment", p.modes.ml_segment}, {"wd_active", p.modes.wd_active}, {"cp_segment", p.modes.cp_segment},
-                {"root_mask_dir", p.modes.root_mask_dir}, {"motion_phase_t_s", p.modes.motion_phase_t_s}};
+                {"sd_broken", p.modes.sd_broken}, {"root_mask_dir", p.modes.root_mask_dir}, {"motion_phase_t_s", p.modes.motion_phase_t_s}};
   nlohmann::json ev = nlohmann::json::array();
   for (const auto& e : p.events)
     ev.push_back({{"t_s", e.t_s}, {"element", e.element}, {"what", e.what}, {"criterion", e.criterion},
@@ -98,6 +98,7 @@ Checkpoint read_checkpoint(const std::string& path, const model::Model& m) {
     p.modes.ml_segment = mo.at("ml_segment").get<std::vector<int>>();
     p.modes.wd_active = mo.at("wd_active").get<std::vector<char>>();
     p.modes.cp_segment = mo.at("cp_segment").get<std::vector<int>>();
+    p.modes.sd_broken = mo.at("sd_broken").get<std::vector<char>>();
     p.modes.root_mask_dir = mo.at("root_mask_dir").get<std::vector<int>>();
     p.modes.motion_phase_t_s = mo.at("motion_phase_t_s");
     for (const auto& e : j.at("events"))
@@ -117,7 +118,7 @@ Checkpoint read_checkpoint(const std::string& path, const model::Model& m) {
   const solve::ResumePoint& p = c.point;
   if (static_cast<int>(p.y.size()) != m.n_state() || p.modes.ml_segment.size() != m.multilinear_springs.size() ||
       p.modes.wd_active.size() != m.windowed_dampers.size() || p.modes.cp_segment.size() != 2 * m.couplers.size() ||
-      static_cast<int>(p.modes.root_mask_dir.size()) != m.n_roots)
+      p.modes.sd_broken.size() != m.spring_dampers.size() || static_cast<int>(p.modes.root_mask_dir.size()) != m.n_roots)
     throw bad("the checkpoint belongs to another model (" + std::to_string(p.y.size()) + " states, the case has " +
               std::to_string(m.n_state()) + ")");
   return c;

@@ -88,19 +88,55 @@ static bool selected(Part part, bool implicit) {
   return part == Part::All || (part == Part::Implicit) == implicit;
 }
 
-// f_F = preload + K (r_F - r0_F) + C dr_F/dt, acting on b as -R_WF f_F and on a as +R_WF f_F.
-static void apply_spring_damper(const SpringDamper& e, size_t k, Workspace& ws) {
+SpringDamperKinematics spring_damper_kinematics(const SpringDamper& e, const Workspace& ws) {
   const Mat3& R_WF = ws.R_WB[e.frame_body];
-  const Vec3 r_W = point_W(e.b, ws) - point_W(e.a, ws);
+  SpringDamperKinematics k;
+  k.r_W = point_W(e.b, ws) - point_W(e.a, ws);
   const Vec3 rdot_W = point_velocity_W(e.b, ws) - point_velocity_W(e.a, ws);
-  const Vec3 r_F = R_WF.transpose() * r_W;
-  const Vec3 rdot_F = R_WF.transpose() * rdot_W - ws.w_B[e.frame_body].cross(r_F);
-  const Vec3 stroke_F = r_F - e.r0_F;
-  const Vec3 f_F = e.preload_N + e.stiffness_N_per_m.cwiseProduct(stroke_F) +
-                   e.damping_Ns_per_m.cwiseProduct(rdot_F);
-  apply_pair(e.a, e.b, e.frame_body, r_W, R_WF * f_F, ws);
+  const Vec3 r_F = R_WF.transpose() * k.r_W;
+  k.rdot_F = R_WF.transpose() * rdot_W - ws.w_B[e.frame_body].cross(r_F);
+  k.stroke_F = r_F - e.r0_F;
+  return k;
+}
+
+Vec3 spring_damper_force_F(const SpringDamper& e, const SpringDamperKinematics& k) {
+  return e.preload_N + e.stiffness_N_per_m.cwiseProduct(k.stroke_F) + e.damping_Ns_per_m.cwiseProduct(k.rdot_F);
+}
+
+static bool is_broken(const Modes& modes, size_t k) { return k < modes.sd_broken.size() && modes.sd_broken[k]; }
+
+// f_F = preload + K (r_F - r0_F) + C dr_F/dt, acting on b as -R_WF f_F and on a as +R_WF f_F; a
+// broken spring exerts nothing here (its bearing, if any, is apply_spring_bearings').
+static void apply_spring_damper(const SpringDamper& e, const Modes& modes, size_t k, Workspace& ws) {
+  const SpringDamperKinematics kin = spring_damper_kinematics(e, ws);
+  ws.sd_stroke_F[k] = kin.stroke_F;
+  if (is_broken(modes, k)) {
+    if (e.z_offset < 0) ws.sd_force_F[k].setZero();
+    return;
+  }
+  const Vec3 f_F = spring_damper_force_F(e, kin);
+  apply_pair(e.a, e.b, e.frame_body, kin.r_W, ws.R_WB[e.frame_body] * f_F, ws);
   ws.sd_force_F[k] = f_F;
-  ws.sd_stroke_F[k] = stroke_F;
+}
+
+// Bearing of a broken spring: N = max(0, -(preload + K s + C ds/dt)_z) pushes the points apart
+// along F's z; the bristle force with normal force N opposes the slip of b on a in F's x-y plane.
+void apply_spring_bearings(const Model& m, const Modes& modes, Part part, const double* y, double* ydot,
+                           Workspace& ws) {
+  for (size_t k = 0; k < m.spring_dampers.size(); ++k) {
+    const SpringDamper& e = m.spring_dampers[k];
+    if (e.z_offset < 0 || !is_broken(modes, k) || !selected(part, e.implicit)) continue;
+    const SpringDamperKinematics kin = spring_damper_kinematics(e, ws);
+    const double f_z = spring_damper_force_F(e, kin).z();
+    const double N = std::max(0.0, -f_z);
+    const contact::BristleResult fr = contact::bristle_friction(
+        e.bearing_friction, N, Vec2(kin.rdot_F.x(), kin.rdot_F.y()), Vec2(y[e.z_offset], y[e.z_offset + 1]));
+    const Vec3 f_F(-fr.force.x(), -fr.force.y(), -N);  // fr.force acts on b; f_F pulls b towards a
+    apply_pair(e.a, e.b, e.frame_body, kin.r_W, ws.R_WB[e.frame_body] * f_F, ws);
+    ws.sd_force_F[k] = f_F;
+    ydot[e.z_offset] = fr.rate.x();
+    ydot[e.z_offset + 1] = fr.rate.y();
+  }
 }
 
 // Coupler: the bar force T n on carbody 1 at its buffer head, -T n on carbody 2 at its head.
@@ -119,7 +155,7 @@ static void apply_coupler(const Model& m, const Modes& modes, size_t k, Workspac
 void apply_elements(const Model& m, const Modes& modes, Part part, Workspace& ws) {
   for (size_t k = 0; k < m.spring_dampers.size(); ++k) {
     const SpringDamper& e = m.spring_dampers[k];
-    if (selected(part, e.implicit)) apply_spring_damper(e, k, ws);
+    if (selected(part, e.implicit)) apply_spring_damper(e, modes, k, ws);
   }
   for (size_t k = 0; k < m.multilinear_springs.size(); ++k) {
     const MultilinearSpring& e = m.multilinear_springs[k];

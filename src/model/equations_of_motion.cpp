@@ -123,6 +123,7 @@ void rhs(const Model& m, const Modes& modes, Part part, double t, const double* 
   }
   for (int k = m.nq + m.nv; k < m.n_state(); ++k) ydot[k] = 0.0;
   apply_elements(m, modes, part, ws);
+  apply_spring_bearings(m, modes, part, y, ydot, ws);
   apply_wheel_contacts(m, part, y, ydot, ws);
   apply_part_contacts(m, part, y, ydot, ws);
 

@@ -13,6 +13,20 @@ static bool inside_window(const WindowedDamper& e, double s) {
   return s > e.window_lo_m && s < e.window_hi_m;
 }
 
+// Strength margin of an intact breakable spring: the smallest (L - F) / L over its limited axes,
+// F = |f_x|, |f_y| and the tension f_z; negative past a limit.
+static double strength_margin(const SpringDamper& e, const Vec3& f_F) {
+  const double load[3] = {std::abs(f_F.x()), std::abs(f_F.y()), f_F.z()};
+  double g = 1e300;
+  for (int i = 0; i < 3; ++i)
+    if (e.strength_N[i] > 0) g = std::min(g, 1.0 - load[i] / e.strength_N[i]);
+  return g;
+}
+
+static double strength_margin(const SpringDamper& e, const Workspace& ws) {
+  return strength_margin(e, spring_damper_force_F(e, spring_damper_kinematics(e, ws)));
+}
+
 Modes modes_from_state(const Model& m, double t, const double* y, Workspace& ws) {
   Modes modes;
   modes.motion_phase_t_s = t;
@@ -21,6 +35,8 @@ Modes modes_from_state(const Model& m, double t, const double* y, Workspace& ws)
     modes.ml_segment.push_back(law_segment(e.stroke_m, stroke_value(e.stroke, ws)));
   for (const WindowedDamper& e : m.windowed_dampers)
     modes.wd_active.push_back(inside_window(e, stroke_value(e.stroke, ws)) ? 1 : 0);
+  for (const SpringDamper& e : m.spring_dampers)
+    modes.sd_broken.push_back(e.breakable() && strength_margin(e, ws) < 0 ? 1 : 0);
   // Coupler buffers: segments from the strokes solved with the segments of zero stroke, repeated
   // until they agree (the laws are monotone, so this settles in a few passes).
   for (const Coupler& c : m.couplers) {
@@ -107,6 +123,13 @@ bool root_functions(const Model& m, Modes& modes, double t, const double* y, dou
         finite = finite && std::isfinite(g[r]);
       }
     }
+  }
+  for (size_t k = 0; k < m.spring_dampers.size(); ++k) {
+    const int r = m.sd_root_offset[k];
+    if (r < 0) continue;
+    const bool broken = k < modes.sd_broken.size() && modes.sd_broken[k];
+    g[r] = masked(modes, r, broken ? -1.0 : strength_margin(m.spring_dampers[k], ws));
+    finite = finite && std::isfinite(g[r]);
   }
   for (size_t k = 0; k < m.derailment_monitors.size(); ++k) {
     const DerailmentMonitor& d = m.derailment_monitors[k];
@@ -217,6 +240,18 @@ EventRecord apply_root(const Model& m, Modes& modes, int root, int direction, do
     ev.element = c.name + (side == 0 ? ".buffer_1" : ".buffer_2");
     ev.what = "stroke " + std::string(direction > 0 ? "rises" : "falls") + " through breakpoint " +
               std::to_string(point) + ": segment " + std::to_string(before) + " -> " + std::to_string(seg);
+    return ev;
+  }
+  // Breakable spring-dampers: a falling margin breaks the spring for good.
+  for (size_t k = 0; k < m.spring_dampers.size(); ++k) {
+    if (root != m.sd_root_offset[k]) continue;
+    const SpringDamper& e = m.spring_dampers[k];
+    ev.element = e.name;
+    if (direction < 0 && k < modes.sd_broken.size()) modes.sd_broken[k] = 1;
+    auto limit = [&](int i) { return e.strength_N[i] > 0 ? std::to_string(e.strength_N[i]) + " N" : std::string("none"); };
+    ev.what = std::string(direction < 0 ? "breaks" : "strength margin rises") + ": force reaches its strength (|x| " +
+              limit(0) + ", |y| " + limit(1) + ", tension z " + limit(2) + ")" +
+              (e.broken == SpringDamper::Broken::Bearing ? "; bears in compression with friction from now on" : "");
     return ev;
   }
   // Derailment monitors: outward crossings are derailment criteria, inward ones are logged.

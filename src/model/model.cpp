@@ -147,6 +147,14 @@ void compile(Model& m) {
     m.n_roots += static_cast<int>(c.buffer_1.stroke_m.size() + c.buffer_2.stroke_m.size()) - 4;
   }
 
+  // Breakable spring-dampers: one root each (its strength), limits >= 0.
+  m.sd_root_offset.clear();
+  for (const SpringDamper& e : m.spring_dampers) {
+    if (!(e.strength_N.minCoeff() >= 0))
+      throw std::invalid_argument("compile: spring-damper '" + e.name + "' strength must be >= 0 (0 = none)");
+    m.sd_root_offset.push_back(e.breakable() ? m.n_roots++ : -1);
+  }
+
   // Wheel contacts: their bristle states follow the q and v blocks.
   m.nz = 0;
   for (WheelContact& c : m.wheel_contacts) {
@@ -177,6 +185,14 @@ void compile(Model& m) {
                                  "' (pair '" + c.name + "') overlap by " + std::to_string(-clearance * 1e3) +
                                  " mm at the reference pose (at most 1 mm allowed); move one of them",
                              c.vehicle_part->name, c.track_part->spec.name);
+  }
+
+  // Bearings of breakable spring-dampers: two bristle states each, after the part contacts.
+  for (SpringDamper& e : m.spring_dampers) {
+    e.z_offset = -1;
+    if (!e.breakable() || e.broken != SpringDamper::Broken::Bearing) continue;
+    e.z_offset = m.nq + m.nv + m.nz;
+    m.nz += 2;
   }
 
   // Derailment monitors: reference displacements and three roots each.
@@ -241,6 +257,9 @@ std::string state_name(const Model& m, int i) {
       return c.name + ".bristle[" + std::to_string(i - c.z_offset) + "]";
   for (const PartContact& c : m.part_contacts)
     if (i >= c.z_offset && i < c.z_offset + 2) return c.name + ".bristle[" + std::to_string(i - c.z_offset) + "]";
+  for (const SpringDamper& e : m.spring_dampers)
+    if (e.z_offset >= 0 && i >= e.z_offset && i < e.z_offset + 2)
+      return e.name + ".bearing_bristle[" + std::to_string(i - e.z_offset) + "]";
   return "state[" + std::to_string(i) + "]";
 }
 
@@ -252,6 +271,8 @@ std::string state_owner(const Model& m, int i) {
     if (i >= c.z_offset && i < c.z_offset + static_cast<int>(c.contact->bristle_state_count())) return c.name;
   for (const PartContact& c : m.part_contacts)
     if (i >= c.z_offset && i < c.z_offset + 2) return c.name;
+  for (const SpringDamper& e : m.spring_dampers)
+    if (e.z_offset >= 0 && i >= e.z_offset && i < e.z_offset + 2) return e.name;
   return "state[" + std::to_string(i) + "]";
 }
 

@@ -245,10 +245,31 @@ void add_fasteners(Builder& B, const VehicleParameters& v, const TrackParameters
       const double edge_load_N[2] = {(1 - field_share) * load_N / n, field_share * load_N / n};
       for (int i = 0; i < n; ++i) {
         const Vec3 dx_W((i - 0.5 * (n - 1)) * t.fastener_spacing_m, 0, 0);
-        for (int edge = 0; edge < 2; ++edge)
+        for (int edge = 0; edge < 2; ++edge) {
           B.spring(rail_name(k, s) + ".fastener" + std::to_string(i + 1) + (edge == 0 ? ".gauge" : ".field"), L.section,
                    L.rails[k][s], p_edge_W[edge] + dx_W, L.section, t.fastener_stiffness_N_per_m / 2,
                    t.fastener_damping_Ns_per_m / 2, Vec3(0, 0, -edge_load_N[edge]));
+          // Its clip's strength; once broken, the edge bears on the pad (compression, friction).
+          model::SpringDamper& clip = B.m.spring_dampers.back();
+          clip.strength_N = t.fastener_strength_N / 2;
+          clip.broken = model::SpringDamper::Broken::Bearing;
+          // It sticks through the pad's lateral shear stiffness and damping, slips beyond mu N.
+          clip.bearing_friction.mu = t.fastener_bearing_friction;
+          clip.bearing_friction.stiffness = clip.stiffness_N_per_m.y();
+          clip.bearing_friction.damping = clip.damping_Ns_per_m.y();
+        }
+      }
+      // Overturning prevention brackets: a two-sided lateral stop at the web, in slab axes.
+      const auto& od = t.overturning_device;
+      if (!od.present) continue;
+      const double len = t.rail_piece_length_m;
+      const double travel_m = 0.01;  // the law's engaged segment (extended linearly beyond)
+      const StopperLaw law{{od.gap_m, od.gap_m + travel_m}, {0.0, od.stiffness_N_per_m * travel_m}, od.damping_Ns_per_m};
+      const Vec3 p_web_W = p_crown_W + R_cant * Vec3(0, 0, -(t.rail_height_m - od.height_m));
+      for (int i = 0; i < od.count; ++i) {
+        const Vec3 dx_W(((i + 0.5) / od.count - 0.5) * len, 0, 0);
+        B.stopper(rail_name(k, s) + ".overturning_device" + std::to_string(i + 1), L.section, L.rails[k][s],
+                  p_web_W + dx_W, L.section, Vec3::UnitY(), law);
       }
     }
 }

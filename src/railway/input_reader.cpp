@@ -138,6 +138,18 @@ TrackParameters read_track(const io::View& v) {
   t.fastener_spacing_m = v.number("fastener_spacing_m");
   t.fastener_stiffness_N_per_m = v.vec3("fastener_stiffness_N_per_m");
   t.fastener_damping_Ns_per_m = v.vec3("fastener_damping_Ns_per_m");
+  t.fastener_strength_N = v.vec3("fastener_strength_N");
+  t.fastener_bearing_friction = v.number("fastener_bearing_friction");
+  if (v.has("overturning_device")) {
+    const io::View d = v.map("overturning_device");
+    auto& od = t.overturning_device;
+    od.present = true;
+    od.count = d.integer("count");
+    od.gap_m = d.number("gap_m");
+    od.height_m = d.number("height_m");
+    od.stiffness_N_per_m = d.number("stiffness_N_per_m");
+    od.damping_Ns_per_m = d.number("damping_Ns_per_m");
+  }
   t.fastening_height_m = v.number("fastening_height_m");
   t.structure_left_edge_y_m = v.number("structure_left_edge_y_m");
   t.structure_right_edge_y_m = v.number("structure_right_edge_y_m");
@@ -146,6 +158,9 @@ TrackParameters read_track(const io::View& v) {
                "must be at least half a fastener spacing (" + num(t.fastener_spacing_m) +
                    " m) so that the piece has a fastener");
   issues.check(t.rail_origin_y_m > 0, v, "rail_origin_y_m", "must be > 0 (the left rail is at +Y)");
+  if (t.overturning_device.present)
+    issues.check(t.overturning_device.height_m < t.rail_height_m, v.map("overturning_device"), "height_m",
+                 "must be below the rail top: at most the rail height " + num(t.rail_height_m) + " m (rail_height_m)");
   issues.finish();
   return t;
 }

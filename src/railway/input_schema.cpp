@@ -10,6 +10,7 @@ namespace quakerail::railway {
 namespace {
 
 using io::enumeration;
+using io::integer;
 using io::map;
 using io::map_list;
 using io::number;
@@ -157,6 +158,14 @@ RailwaySchemas::RailwaySchemas() {
       string("file").doc("vehicle parameter file (e.g. data/vehicles/shinkansen_reference.yaml), relative to the case file's folder; a vehicle file cannot name another"));
 
   // Track.
+  const auto& od = t.overturning_device;
+  overturning_device = {"overturning_device", "Rail overturning prevention device (JR East slab track, docs/countermeasures.md): brackets on the slab at both sides of each rail piece that stop the rail's web after a free gap, so that a rail whose fasteners broke neither tips nor shifts. Absent: none. Numbers assumed.", {
+      integer("count").min(1).max(20).def(std::to_string(od.count)).doc("brackets per rail piece, evenly spaced [assumed]"),
+      number("gap_m", "m").min_exclusive(0).max(0.05).def(num(od.gap_m)).doc("free lateral play between bracket and web, each side [assumed]"),
+      number("height_m", "m").min_exclusive(0).def(num(od.height_m)).doc("height of the contact above the rail foot's underside, below the rail top [assumed: web]"),
+      number("stiffness_N_per_m", "N/m").min_exclusive(0).def(num(od.stiffness_N_per_m)).doc("lateral stiffness of one bracket once engaged [assumed]"),
+      number("damping_Ns_per_m", "N*s/m").min(0).def(num(od.damping_Ns_per_m)).doc("damping of one bracket while engaged [assumed]"),
+  }};
   track = {"track", "The track under one car: a left and a right rail piece (Free6) under each wheelset, fastened to the slab by linear spring-dampers at both edges of the rail foot; track slab, CA mortar, roadbed and bridge superstructure as one prescribed body carrying the slab-top surface. Lateral values for the left rail; the right rail is mirrored.", {
       number("gauge_m", "m").min_exclusive(0).def(num(t.gauge_m)).doc("track gauge, 14 mm below rail top [pub]"),
       number("rail_inclination").min(0).max(0.2).def(num(t.rail_inclination))
@@ -185,6 +194,11 @@ RailwaySchemas::RailwaySchemas() {
           .doc("kx, ky, kz per fastener, slab axes, split over both foot edges [pub: kz RTRI 30 MN/m; assumed kx, ky]"),
       vec3("fastener_damping_Ns_per_m", "N*s/m").min(0).def(v3(t.fastener_damping_Ns_per_m))
           .doc("cx, cy, cz per fastener [pub: cz CRTS 52 kN s/m; assumed cx, cy]"),
+      vec3("fastener_strength_N", "N").min(0).def(v3(t.fastener_strength_N))
+          .doc("strength per fastener (both clips), slab axes: |Fx|, |Fy| and uplift Fz at which it breaks (an event; then the rail bears on its pad in compression with friction); 0 = unbreakable [assumed where set: cases/countermeasures]"),
+      number("fastener_bearing_friction").min(0).max(2).def(num(t.fastener_bearing_friction))
+          .doc("Coulomb coefficient of the rail foot on its pad once a fastener has broken [assumed]"),
+      map("overturning_device", &overturning_device).doc("rail overturning prevention device (absent: none)"),
       number("fastening_height_m", "m").min(0).def(num(t.fastening_height_m))
           .doc("rail pad + base plate between rail foot and slab top; slab top at -(rail_height_m + this) [assumed]"),
       number("structure_left_edge_y_m", "m").min_exclusive(0).def(num(t.structure_left_edge_y_m))

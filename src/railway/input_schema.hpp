@@ -11,7 +11,7 @@ struct RailwaySchemas {
   RailwaySchemas(const RailwaySchemas&) = delete;
   RailwaySchemas& operator=(const RailwaySchemas&) = delete;
   io::Schema carbody, bogie, wheelset, primary, secondary, stoppers, geometry, vehicle, vehicle_case;
-  io::Schema track;
+  io::Schema track, overturning_device;
   io::Schema sine, record, excitation;
 };
 

@@ -56,6 +56,13 @@ static std::vector<std::vector<int>> owned_columns(const Model& m) {
   }
   for (const auto& c : m.wheel_contacts)
     for (size_t l = 0; l < c.contact->bristle_state_count(); ++l) cols[c.wheelset].push_back(c.z_offset + static_cast<int>(l));
+  // A spring bearing's bristles move with its body b (or a, if b carries no states).
+  for (const auto& e : m.spring_dampers) {
+    if (e.z_offset < 0) continue;
+    const int owner = m.bodies[e.b.body].q_offset >= 0 ? e.b.body : e.a.body;
+    if (m.bodies[owner].q_offset < 0) continue;
+    for (int l = 0; l < 2; ++l) cols[owner].push_back(e.z_offset + l);
+  }
   return cols;
 }
 

@@ -289,3 +289,49 @@ TEST(ElementBalance, DampedStopperTakesTheEnergyItsLawPredicts) {
     EXPECT_LE(worst_force_ratio, 1.0) << "no force jump at engagement";
   }
 }
+
+// A broken spring's bearing (compression along its frame's z, bristle friction across it) between
+// two spinning, sliding free bodies, measured in the axes of a third: friction takes energy out,
+// but the total linear and angular momentum stay.
+TEST(ElementBalance, BrokenSpringBearingConservesLinearAndAngularMomentum) {
+  model::Model m;
+  m.gravity_W.setZero();
+  m.bodies.push_back(test::free_body("A", 100, Vec3(10, 20, 25), Vec3(0, 0, 0)));
+  m.bodies.push_back(test::free_body("B", 60, Vec3(4, 9, 11), Vec3(0.3, 0.1, 0.5)));
+  m.bodies.push_back(test::free_body("C", 30, Vec3(2, 3, 4), Vec3(-1.0, 0.8, -0.3)));
+  m.bodies[0].angular_velocity0_B = Vec3(0.4, -0.7, 1.1);
+  m.bodies[1].velocity0_W = Vec3(1.5, -0.8, 0.0);
+  m.bodies[1].angular_velocity0_B = Vec3(-1.2, 0.5, 0.3);
+  m.bodies[2].angular_velocity0_B = Vec3(0.6, 1.5, -0.8);
+  model::SpringDamper s;
+  s.name = "clip";
+  s.a = at(m, 0, Vec3(0.2, 0.1, 0.3));
+  s.b = at(m, 1, Vec3(0.2, 0.1, 0.3));
+  s.frame_body = 2;
+  s.stiffness_N_per_m = Vec3(1e4, 1e4, 2e4);
+  s.damping_Ns_per_m = Vec3(0, 0, 30);
+  s.preload_N = Vec3(0, 50, -300);  // past its 10 N lateral strength: broken from the start
+  s.strength_N = Vec3(0, 10, 0);
+  s.broken = model::SpringDamper::Broken::Bearing;
+  s.bearing_friction.mu = 0.4;
+  s.bearing_friction.stiffness = 1e5;
+  s.bearing_friction.damping = 1e3;
+  m.spring_dampers.push_back(s);
+  model::compile(m);
+  const auto samples = run(m, solve::Scheme::Imex, 2.0, 0.01);
+  ASSERT_FALSE(samples.empty());
+  const Momenta m0 = momenta(m, samples.front().y);
+  double dP = 0, dL = 0, friction = 0;
+  for (const auto& smp : samples) {
+    const Momenta mt = momenta(m, smp.y);
+    dP = std::max(dP, (mt.P - m0.P).norm() / m0.P.norm());
+    dL = std::max(dL, (mt.L - m0.L).norm() / m0.L.norm());
+    friction = std::max(friction, smp.sd_force_F[0].head<2>().norm());
+  }
+  std::printf("  bearing: |dP|/|P| %.2e, |dL|/|L| %.2e, largest friction %.1f N, kinetic energy %.1f -> %.1f J\n", dP,
+              dL, friction, m0.kinetic_J, momenta(m, samples.back().y).kinetic_J);
+  EXPECT_LT(dP, 1e-6);
+  EXPECT_LT(dL, 1e-6);
+  EXPECT_GT(friction, 10.0) << "the bearing must slide with friction";
+  EXPECT_LT(momenta(m, samples.back().y).kinetic_J, m0.kinetic_J) << "friction dissipates";
+}

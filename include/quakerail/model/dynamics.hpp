@@ -71,6 +71,21 @@ void compute_kinematics(const Model& model, const Modes& modes, double t, const 
 /// Adds the forces of the elements selected by `part` to force_W/torque_B.
 void apply_elements(const Model& model, const Modes& modes, Part part, Workspace& ws);
 
+/// Adds the bearing forces of the broken spring-dampers that have one (SpringDamper::Broken) and
+/// writes their bristle rates into the z block of dy/dt.
+void apply_spring_bearings(const Model& model, const Modes& modes, Part part, const double* y, double* ydot,
+                           Workspace& ws);
+
+/// Relative geometry of a spring-damper's points in its frame F (model.hpp, SpringDamper).
+struct SpringDamperKinematics {
+  Vec3 r_W = Vec3::Zero();       // p_b - p_a, world axes [m]
+  Vec3 rdot_F = Vec3::Zero();    // dr_F/dt seen from F [m/s]
+  Vec3 stroke_F = Vec3::Zero();  // r_F - r0_F [m]
+};
+SpringDamperKinematics spring_damper_kinematics(const SpringDamper& e, const Workspace& ws);
+/// The intact spring's force f_F = preload + K stroke + C rate [N] (+ = pulling the points together).
+Vec3 spring_damper_force_F(const SpringDamper& e, const SpringDamperKinematics& k);
+
 /// Adds the wheel contact forces selected by `part` to force_W/torque_B and writes the bristle
 /// rates of those contacts into zdot (the z block of dy/dt).
 void apply_wheel_contacts(const Model& model, Part part, const double* y, double* ydot, Workspace& ws);

@@ -105,6 +105,18 @@ struct SpringDamper {
   Vec3 preload_N = Vec3::Zero();       // force at the reference pose (e.g. air-spring load) [N]
   Vec3 r0_F = Vec3::Zero();            // filled by compile() [m]
   bool implicit = true;                // in the implicit part of an ImEx split
+  // Strength (rail-fastener clips): limits of |f_x|, |f_y| and of the tension f_z > 0 (pulling
+  // the points together) [N]; 0 = no limit on that axis. A spring with a limit breaks once and for
+  // good at the event where a component reaches its limit (Modes::sd_broken, docs/countermeasures.md).
+  Vec3 strength_N = Vec3::Zero();
+  // What is left of a broken spring: nothing, or a bearing (a clip gone, its pad still there): the
+  // same K and C along F's z in compression only, and bristle friction in F's x-y plane with that
+  // compression as the normal force (two internal states z, relative slip of b on a).
+  enum class Broken { Nothing, Bearing };
+  Broken broken = Broken::Nothing;
+  contact::FrictionLaw bearing_friction;
+  int z_offset = -1;                   // filled by compile(): the bearing's two bristle states
+  bool breakable() const { return strength_N.maxCoeff() > 0; }
 };
 
 /// How a one-dimensional element measures its stroke s [m] between two attachments.
@@ -275,6 +287,7 @@ struct Model {
   std::vector<int> ml_root_offset;  // first root of each multilinear spring
   std::vector<int> wd_root_offset;  // first root of each windowed damper
   std::vector<int> cp_root_offset;  // first root of each coupler (buffer 1, then buffer 2)
+  std::vector<int> sd_root_offset;  // root of each spring-damper's strength (-1: unbreakable)
   int dm_root_offset = 0;           // first derailment root; 3 per monitor (dy-, dy+, dz)
   int se_root_offset = 0;           // first structure-envelope root; 3 per watched body
   std::vector<double> breakpoints_s;  // times where a prescribed motion is not smooth [s]
@@ -304,6 +317,7 @@ struct Modes {
   std::vector<int> ml_segment;       // active segment of each multilinear spring, 0..n_points-2
   std::vector<char> wd_active;       // windowed damper inside its window
   std::vector<int> cp_segment;       // active segment of each coupler buffer, 2 per coupler
+  std::vector<char> sd_broken;       // spring-damper broken (past its strength; never heals)
   std::vector<int> root_mask_dir;    // per root: 0 = armed, else direction of the last crossing
   // A time inside the current smooth interval of the prescribed motions [s]: it decides which
   // piece of a motion is active (an N-cycle sine on or off), so an integrator restarted at a

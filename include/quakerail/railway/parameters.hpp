@@ -212,6 +212,25 @@ struct TrackParameters {
   Vec3 fastener_damping_Ns_per_m{50e3,     // assumed: as vertical
                                  50e3,     // assumed: as vertical
                                  50e3};    // pub: CRTS rail pad 52 kN s/m [N s/m]
+  /// Strength of a fastener (both clips), slab axes: |Fx|, |Fy| and the uplift Fz (tension after
+  /// the preload is overcome) at which its clips break, split over the two foot edges like the
+  /// stiffness; 0 = unbreakable on that axis (default: unbreakable). Once broken, an edge bears on
+  /// its pad in compression only, with Coulomb (bristle) friction.
+  Vec3 fastener_strength_N = Vec3::Zero();
+  double fastener_bearing_friction = 0.5;  // assumed: rail foot on its rubber pad, dry [-]
+  /// Rail overturning prevention device (absent unless `present`): per rail piece `count` brackets
+  /// fixed to the slab on both sides of the rail, stopping the rail's web at `height_m` above the
+  /// foot's underside after a free gap (docs/countermeasures.md; all numbers assumed).
+  struct OverturningDevice {
+    bool present = false;
+    int count = 2;                       // assumed: per rail piece, evenly spaced
+    double gap_m = 0.002;                // assumed: free lateral play at the web [m]
+    double height_m = 0.09;              // assumed: above the foot underside (web) [m]
+    double stiffness_N_per_m = 50e6;     // assumed: bracket and its anchor [N/m]
+    double damping_Ns_per_m = 50e3;      // assumed: while engaged [N s/m]
+    bool operator==(const OverturningDevice&) const = default;
+  };
+  OverturningDevice overturning_device;
   double fastening_height_m = 0.030;       // assumed: rail pad + base plate + grout pad between
                                            //   rail foot and slab top [m]
 
