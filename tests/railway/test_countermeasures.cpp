@@ -1,11 +1,14 @@
 // Countermeasures (issue 16), on the geometry of the bundled device cases: each device, pushed
 // quasi-statically against what it acts on, stops at the lateral offset its geometry gives (an
 // independent bisection on the exact signed distance) within the penalty penetration, its force
-// balancing the push; and on the derailing input, no device lets the car go farther than none.
+// balancing the push; on the derailing input, no device lets the car go farther than none; a
+// rail whose fasteners break under a wheel's lateral load rolls over unless the overturning
+// prevention device holds it.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
+#include <map>
 
 #include "quakerail/io/case_file.hpp"
 #include "quakerail/io/post_derailment.hpp"
@@ -148,4 +151,102 @@ TEST(Countermeasures, NoDeviceLetsTheDerailedCarGoFartherThanNone) {
   // The geometry's order: guard (60 mm flangeway) < L-guide (0.11 m to the head) < stopper (0.17 m).
   EXPECT_LT(deviation[1].second, deviation[2].second);
   EXPECT_LT(deviation[2].second, deviation[3].second);
+}
+
+namespace {
+
+struct RailPush {
+  int breaks = 0;           // clip-break events
+  int clips_broken_twice = 0;
+  double max_roll_rad = 0;  // largest roll of the rail from its reference (cant) angle
+  double final_speed_mps = 0;
+  Vec3 residual_N = Vec3::Zero();  // push + wheel load + element forces on the rail at the end
+};
+
+// One rail piece of the case (car1.rail1.left) on its own fasteners and brackets, as the builder
+// made them, the section held still: the wheel's load Q at the crown (the rail's frame origin;
+// the fasteners' preloads carry it with the rail's weight) and a lateral push Y outwards, both as
+// a uniform field on the rail's mass so they act at the crown, from t = 0.
+RailPush push_rail(const io::Case& c, double y_over_q, double t_end_s) {
+  const model::Model& car = c.model;
+  const int rail = car.body_index("car1.rail1.left"), section = car.body_index("car1.section");
+  model::Model m;
+  m.bodies.push_back(test::ground_body("section"));
+  m.bodies[0].position0_W = car.bodies[section].position0_W;
+  m.bodies.push_back(car.bodies[rail]);
+  m.bodies[1].visual = {};
+  auto remap = [&](int b) { return b == section ? 0 : 1; };
+  double load_N = 0;
+  for (model::SpringDamper e : car.spring_dampers) {
+    if (e.a.body != rail && e.b.body != rail) continue;
+    e.a.body = remap(e.a.body);
+    e.b.body = remap(e.b.body);
+    e.frame_body = remap(e.frame_body);
+    load_N -= e.preload_N.z();
+    m.spring_dampers.push_back(e);
+  }
+  for (model::MultilinearSpring e : car.multilinear_springs) {
+    if (e.stroke.a.body != rail && e.stroke.b.body != rail) continue;
+    e.stroke.a.body = remap(e.stroke.a.body);
+    e.stroke.b.body = remap(e.stroke.b.body);
+    e.stroke.frame_body = remap(e.stroke.frame_body);
+    m.multilinear_springs.push_back(e);
+  }
+  const double mass = m.bodies[1].mass_kg;
+  const double q_N = load_N - mass * 9.80665;  // the wheel load the preloads were made for
+  m.gravity_W = Vec3(0, y_over_q * q_N / mass, -load_N / mass);
+  model::compile(m);
+  test::RecordingObserver rec(m);
+  solve::SolverOptions opt;
+  opt.rtol = 1e-6;
+  opt.max_step_s = 1e-3;
+  solve::RunOptions ro;
+  ro.t_end_s = t_end_s;
+  ro.output_dt_s = 1e-3;
+  const solve::RunResult r = solve::simulate(m, opt, ro, model::reference_state(m), &rec);
+  EXPECT_TRUE(r.ok) << r.failure;
+  RailPush out;
+  std::map<std::string, int> broken;
+  for (const auto& e : r.events)
+    if (e.what.rfind("breaks", 0) == 0) {
+      ++out.breaks;
+      out.clips_broken_twice += ++broken[e.element] > 1;
+    }
+  const double roll0 = m.bodies[1].angles0.x();
+  for (const auto& s : rec.samples) out.max_roll_rad = std::max(out.max_roll_rad, std::abs(s.y[3] - roll0));
+  const auto& y = rec.samples.back().y;
+  out.final_speed_mps = Vec3(y[m.bodies[1].v_offset], y[m.bodies[1].v_offset + 1], y[m.bodies[1].v_offset + 2]).norm();
+  // Statics at the end: the forces of every element on the rail balance the push and the load.
+  model::Workspace ws(m);
+  std::vector<double> yd(m.n_state());
+  model::rhs(m, rec.last_modes, model::Part::All, ro.t_end_s, y.data(), yd.data(), ws);
+  out.residual_N = ws.force_W[1] + mass * m.gravity_W;
+  return out;
+}
+
+}  // namespace
+
+// The L-shaped guide and a climbing flange load the rail head sideways. A lateral wheel force
+// of 0.8 Q at the crown exceeds what the rail's own weight and the wheel load can hold against
+// tipping about the field edge of its foot (Y h > (Q + W) b/2 from about 0.42 Q here), so once
+// its clips break, the rail rolls over; with the overturning prevention brackets (gap 2 mm at the
+// web, 0.09 m above the foot) it stops within (gap + bracket deflection) / 0.09 m of roll and
+// comes to rest with its forces balancing the push.
+TEST(Countermeasures, RailOnBrokenFastenersRollsUnlessTheOverturningDeviceHoldsIt) {
+  const std::vector<std::string> weak = {"track.fastener_strength_N=[0, 12000, 20000]"};
+  std::vector<std::string> held = weak;
+  held.push_back("track.overturning_device.count=2");
+  const RailPush loose = push_rail(io::load_case(device_case("none"), weak), 0.8, 0.15);
+  const RailPush braced = push_rail(io::load_case(device_case("none"), held), 0.8, 0.5);
+  std::printf("  without the device: %d clips broke, largest roll %.3f rad\n", loose.breaks, loose.max_roll_rad);
+  std::printf("  with the device:    %d clips broke, largest roll %.4f rad, at rest (%.1e m/s), force residual %.2f N\n",
+              braced.breaks, braced.max_roll_rad, braced.final_speed_mps, braced.residual_N.norm());
+  EXPECT_GT(loose.breaks, 0) << "the push breaks clips";
+  EXPECT_EQ(loose.clips_broken_twice, 0) << "a clip breaks once";
+  EXPECT_GT(loose.max_roll_rad, 0.2) << "the rail then rolls over";
+  EXPECT_GT(braced.breaks, 0);
+  EXPECT_EQ(braced.clips_broken_twice, 0);
+  EXPECT_LT(braced.max_roll_rad, 0.06) << "the brackets keep it upright: (2 mm gap + ~1 mm) / 0.09 m, with overshoot";
+  EXPECT_LT(braced.final_speed_mps, 1e-3);
+  EXPECT_LT(braced.residual_N.norm(), 1e-3 * 0.8 * 64e3) << "element forces balance the push and the load";
 }

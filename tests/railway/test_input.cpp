@@ -96,6 +96,25 @@ TEST(RailwayInput, BadValuesNameFileLineAndKey) {
   const std::string piece = test::input_error_message([] { track_from("rail_piece_length_m: 0.2\n"); });
   EXPECT_NE(piece.find("track.yaml:1:"), std::string::npos) << piece;
   EXPECT_NE(piece.find("rail_piece_length_m"), std::string::npos) << piece;
+
+  // Fasteners that fail and the overturning prevention device.
+  const std::string strength = test::input_error_message([] { track_from("fastener_strength_N: [0, -5, 0]\n"); });
+  EXPECT_NE(strength.find("track.yaml:1:"), std::string::npos) << strength;
+  EXPECT_NE(strength.find("fastener_strength_N"), std::string::npos) << strength;
+  const std::string gap = test::input_error_message([] { track_from("overturning_device:\n  gap_m: -0.002\n"); });
+  EXPECT_NE(gap.find("track.yaml:2:"), std::string::npos) << gap;
+  EXPECT_NE(gap.find("overturning_device.gap_m"), std::string::npos) << gap;
+  const std::string high = test::input_error_message([] { track_from("overturning_device:\n  height_m: 0.3\n"); });
+  EXPECT_NE(high.find("track.yaml:2:"), std::string::npos) << high;
+  EXPECT_NE(high.find("below the rail top"), std::string::npos) << high;
+}
+
+TEST(RailwayInput, FastenerStrengthAndOverturningDeviceAreRead) {
+  const auto t = track_from("fastener_strength_N: [0, 12000, 20000]\noverturning_device:\n  count: 3\n");
+  EXPECT_EQ(t.fastener_strength_N, Vec3(0, 12000, 20000));
+  EXPECT_TRUE(t.overturning_device.present);
+  EXPECT_EQ(t.overturning_device.count, 3);
+  EXPECT_FALSE(track_from("{}").overturning_device.present) << "absent unless given";
 }
 
 TEST(RailwayInput, SineInMillimetresBecomesASineMotionInMetres) {

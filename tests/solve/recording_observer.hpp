@@ -23,10 +23,12 @@ class RecordingObserver : public solve::Observer {
     model::rhs(model_, modes, model::Part::All, t, y, ydot_.data(), ws_);
     samples.push_back({t, std::vector<double>(y, y + model_.n_state()), ws_.ml_force, ws_.ml_stroke,
                        ws_.wd_force, ws_.wd_stroke, ws_.sd_force_F, ws_.cp_state});
+    last_modes = modes;
   }
   void event(const model::EventRecord& ev) override { events.push_back(ev); }
   std::vector<Sample> samples;
   std::vector<model::EventRecord> events;
+  model::Modes last_modes;  // the modes at the last sample
 
  private:
   const model::Model& model_;
