@@ -24,10 +24,10 @@ solver:
   atol_velocity_mps: 1.0e-4
   atol_internal: 1.0e-7
 vehicle: {file: ../data/vehicles/shinkansen_reference.yaml}
-# Fasteners that can break (per fastener, both clips; assumed, docs/countermeasures.md): 40 kN
-# lateral, 30 kN uplift. A broken clip leaves the rail bearing on its pad with friction 0.5.
+# Fasteners that can break (per fastener, both clips; assumed, docs/countermeasures.md): 100 kN
+# lateral, 60 kN uplift. A broken clip leaves the rail bearing on its pad with friction 0.5.
 track:
-  fastener_strength_N: [0, 40000, 30000]
+  fastener_strength_N: [0, 100000, 60000]
 excitation:
   sine: {axis: y, frequency_hz: 2.0, amplitude_mm: 80, cycles: 5, start_s: 0.0}
 contact: {}

@@ -12,6 +12,7 @@
 #include "quakerail/railway/train.hpp"
 
 #include "quakerail/io/case_file.hpp"
+#include "case_paths.hpp"
 #include "output_options.hpp"
 #include "parts_input.hpp"
 
@@ -169,12 +170,6 @@ solve::SolverOptions read_solver(const View& sv) {
   o.cd_step_s = sv.number("cd_step_s");
   o.cd_safety = sv.number("cd_safety");
   return o;
-}
-
-// Path of a file named in the case, relative to the case file's folder.
-std::string case_relative(const std::string& case_dir, const std::string& file) {
-  if (file.empty() || std::filesystem::path(file).is_absolute()) return file;
-  return (std::filesystem::path(case_dir) / file).string();
 }
 
 // Railway level: cars on their track sections with contact and derailment monitors, and the

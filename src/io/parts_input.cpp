@@ -1,5 +1,6 @@
 // Case-file key `parts`: schema, reading and the checks that need the whole part setup.
 #include "parts_input.hpp"
+#include "case_paths.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -153,8 +154,7 @@ bool read_vehicle_part(const View& v, const std::string& case_dir, bool mirror, 
     return false;
   }
   const std::string file = v.string("mesh_file");
-  const std::string path = file.empty() || std::filesystem::path(file).is_absolute()
-                               ? file : (std::filesystem::path(case_dir) / file).string();
+  const std::string path = case_relative(case_dir, file);
   try {
     TriangleMesh mesh = read_triangle_mesh(path);
     for (Vec3& p : mesh.vertices) {

@@ -30,6 +30,17 @@ PostDerailmentObserver::PostDerailmentObserver(const model::Model& m, std::vecto
       c.wheelsets.push_back(w);
     }
     c.device_pairs.resize(devices_.size());
+    for (int k = 1;; ++k) {
+      const int left = m.body_index(car + "rail" + std::to_string(k) + ".left");
+      const int right = m.body_index(car + "rail" + std::to_string(k) + ".right");
+      if (left < 0 || right < 0) break;
+      c.rails.push_back(left);
+      c.rails.push_back(right);
+    }
+    for (size_t i = 0; i < m.multilinear_springs.size(); ++i)
+      if (starts_with(m.multilinear_springs[i].name, car) &&
+          m.multilinear_springs[i].name.find(".overturning_device") != std::string::npos)
+        c.brackets.push_back(static_cast<int>(i));
     bool have_box = false;
     for (size_t i = 0; i < m.part_contacts.size(); ++i) {
       const model::PartContact& pc = m.part_contacts[i];
@@ -103,6 +114,11 @@ void PostDerailmentObserver::sample(double t, const double* y, const model::Mode
       for (int k : pairs) f += ws_.pc_result[k].normal_force;
       s.device_N.push_back(f);
     }
+    for (int b : c.rails) {
+      const Mat3 Rr = RsT * ws_.R_WB[b];
+      s.rail_roll = std::max(s.rail_roll, std::abs(std::atan2(Rr(2, 1), Rr(2, 2)) - m_.bodies[b].angles0.x()));
+    }
+    for (int k : c.brackets) s.brackets_N += std::abs(ws_.ml_force[k]);
     if (csv_.is_open()) {
       for (double v : s.wheelset_y) csv_ << fmt::format(",{:.6g}", v);
       csv_ << fmt::format(",{:.6g},{:.6g},{:.6g}", s.carbody_y, s.carbody_z, s.carbody_roll * 180 / kPi);
@@ -167,6 +183,21 @@ nlohmann::json PostDerailmentObserver::summary(const solve::RunResult& r) const 
       dev.push_back({{"part", devices_[d]}, {"first_contact_s", first}, {"peak_normal_N", peak}, {"impulse_Ns", impulse}});
     }
     j["devices"] = dev;
+    // Rails: clips broken (events), the largest rail roll, the overturning brackets' peak force.
+    int broken = 0;
+    nlohmann::json first_break = nullptr;
+    for (const model::EventRecord& e : r.events)
+      if (starts_with(e.element, car + "rail") && e.element.find(".fastener") != std::string::npos &&
+          starts_with(e.what, "breaks")) {
+        ++broken;
+        if (first_break.is_null()) first_break = e.t_s;
+      }
+    double roll = 0, brackets = 0;
+    for (const Sample& s : ss) roll = std::max(roll, s.rail_roll), brackets = std::max(brackets, s.brackets_N);
+    j["rails"] = {{"fastener_clips_broken", broken},
+                  {"first_clip_break_s", first_break},
+                  {"max_rail_roll_deg", roll * 180 / kPi},
+                  {"overturning_device_peak_N", cars_[n].brackets.empty() ? nlohmann::json(nullptr) : nlohmann::json(brackets)}};
     out.push_back(j);
   }
   return out;

@@ -119,13 +119,21 @@ static void apply_spring_damper(const SpringDamper& e, const Modes& modes, size_
   ws.sd_force_F[k] = f_F;
 }
 
-// Bearing of a broken spring: N = max(0, -(preload + K s + C ds/dt)_z) pushes the points apart
-// along F's z; the bristle force with normal force N opposes the slip of b on a in F's x-y plane.
+// Bearing of a broken spring on its pad: N = max(0, -(preload + K s + C ds/dt)_z) pushes the points
+// apart along F's z; the bristle force with normal force N opposes the slip of b on a in F's x-y
+// plane. Lift-off and landing (N through 0) are events (Modes::sd_broken 1 <-> 2).
 void apply_spring_bearings(const Model& m, const Modes& modes, Part part, const double* y, double* ydot,
                            Workspace& ws) {
   for (size_t k = 0; k < m.spring_dampers.size(); ++k) {
     const SpringDamper& e = m.spring_dampers[k];
     if (e.z_offset < 0 || !is_broken(modes, k) || !selected(part, e.implicit)) continue;
+    if (modes.sd_broken[k] == 2) {  // lifted off its pad: no force, the bristle relaxes
+      ws.sd_force_F[k].setZero();
+      const double beta = e.bearing_friction.relaxation_rate;
+      ydot[e.z_offset] = -beta * y[e.z_offset];
+      ydot[e.z_offset + 1] = -beta * y[e.z_offset + 1];
+      continue;
+    }
     const SpringDamperKinematics kin = spring_damper_kinematics(e, ws);
     const double f_z = spring_damper_force_F(e, kin).z();
     const double N = std::max(0.0, -f_z);

@@ -27,6 +27,13 @@ static double strength_margin(const SpringDamper& e, const Workspace& ws) {
   return strength_margin(e, spring_damper_force_F(e, spring_damper_kinematics(e, ws)));
 }
 
+// Compression a broken spring's bearing would carry (before the max with 0) [N].
+static double bearing_compression(const SpringDamper& e, const Workspace& ws) {
+  return -spring_damper_force_F(e, spring_damper_kinematics(e, ws)).z();
+}
+
+static bool has_bearing(const SpringDamper& e) { return e.breakable() && e.broken == SpringDamper::Broken::Bearing; }
+
 Modes modes_from_state(const Model& m, double t, const double* y, Workspace& ws) {
   Modes modes;
   modes.motion_phase_t_s = t;
@@ -35,8 +42,10 @@ Modes modes_from_state(const Model& m, double t, const double* y, Workspace& ws)
     modes.ml_segment.push_back(law_segment(e.stroke_m, stroke_value(e.stroke, ws)));
   for (const WindowedDamper& e : m.windowed_dampers)
     modes.wd_active.push_back(inside_window(e, stroke_value(e.stroke, ws)) ? 1 : 0);
-  for (const SpringDamper& e : m.spring_dampers)
-    modes.sd_broken.push_back(e.breakable() && strength_margin(e, ws) < 0 ? 1 : 0);
+  for (const SpringDamper& e : m.spring_dampers) {
+    const bool broken = e.breakable() && strength_margin(e, ws) < 0;
+    modes.sd_broken.push_back(!broken ? 0 : has_bearing(e) && bearing_compression(e, ws) <= 0 ? 2 : 1);
+  }
   // Coupler buffers: segments from the strokes solved with the segments of zero stroke, repeated
   // until they agree (the laws are monotone, so this settles in a few passes).
   for (const Coupler& c : m.couplers) {
@@ -127,9 +136,13 @@ bool root_functions(const Model& m, Modes& modes, double t, const double* y, dou
   for (size_t k = 0; k < m.spring_dampers.size(); ++k) {
     const int r = m.sd_root_offset[k];
     if (r < 0) continue;
-    const bool broken = k < modes.sd_broken.size() && modes.sd_broken[k];
-    g[r] = masked(modes, r, broken ? -1.0 : strength_margin(m.spring_dampers[k], ws));
+    const SpringDamper& e = m.spring_dampers[k];
+    const int mode = k < modes.sd_broken.size() ? modes.sd_broken[k] : 0;
+    g[r] = masked(modes, r, mode != 0 ? -1.0 : strength_margin(e, ws));
     finite = finite && std::isfinite(g[r]);
+    if (!has_bearing(e)) continue;
+    g[r + 1] = masked(modes, r + 1, mode == 0 ? 1.0 : threshold(bearing_compression(e, ws), 0.0, mode == 1));
+    finite = finite && std::isfinite(g[r + 1]);
   }
   for (size_t k = 0; k < m.derailment_monitors.size(); ++k) {
     const DerailmentMonitor& d = m.derailment_monitors[k];
@@ -159,9 +172,29 @@ Vec2 wheel_rail_displacement(const DerailmentMonitor& d, const Workspace& ws) {
   return {pw.y() - pr.y() - d.lateral_ref_m, pw.z() - pr.z() - d.vertical_ref_m};
 }
 
+// A spring broken at this event bears on its pad only if it is compressed there: set its bearing's
+// mode from the state, masking the lift-off root so that it reports that side.
+static void settle_bearing_modes(const Model& m, Modes& modes, Workspace& ws) {
+  for (size_t k = 0; k < m.spring_dampers.size() && k < modes.sd_broken.size(); ++k) {
+    const SpringDamper& e = m.spring_dampers[k];
+    if (!has_bearing(e) || modes.sd_broken[k] == 0) continue;
+    const int r = m.sd_root_offset[k] + 1;
+    if (modes.root_mask_dir[r] != 0) continue;  // the bearing root itself has just fired
+    const bool compressed = bearing_compression(e, ws) > 0;
+    if (modes.sd_broken[k] == 1 && !compressed) {
+      modes.sd_broken[k] = 2;
+      modes.root_mask_dir[r] = -1;
+    }
+  }
+}
+
 std::vector<EventRecord> settle_coupler_modes(const Model& m, Modes& modes, double t, const double* y,
                                               Workspace& ws) {
   std::vector<EventRecord> switched;
+  if (!m.spring_dampers.empty()) {
+    compute_kinematics(m, modes, t, y, ws);
+    settle_bearing_modes(m, modes, ws);
+  }
   if (m.couplers.empty()) return switched;
   compute_kinematics(m, modes, t, y, ws);
   for (size_t k = 0; k < m.couplers.size(); ++k)
@@ -244,9 +277,14 @@ EventRecord apply_root(const Model& m, Modes& modes, int root, int direction, do
   }
   // Breakable spring-dampers: a falling margin breaks the spring for good.
   for (size_t k = 0; k < m.spring_dampers.size(); ++k) {
-    if (root != m.sd_root_offset[k]) continue;
     const SpringDamper& e = m.spring_dampers[k];
+    if (m.sd_root_offset[k] < 0 || root < m.sd_root_offset[k] || root > m.sd_root_offset[k] + (has_bearing(e) ? 1 : 0)) continue;
     ev.element = e.name;
+    if (root == m.sd_root_offset[k] + 1) {  // the bearing: lifts off (N falls through 0) or lands
+      if (k < modes.sd_broken.size() && modes.sd_broken[k] != 0) modes.sd_broken[k] = direction < 0 ? 2 : 1;
+      ev.what = direction < 0 ? "bearing lifts off its pad" : "bearing lands on its pad";
+      return ev;
+    }
     if (direction < 0 && k < modes.sd_broken.size()) modes.sd_broken[k] = 1;
     auto limit = [&](int i) { return e.strength_N[i] > 0 ? std::to_string(e.strength_N[i]) + " N" : std::string("none"); };
     ev.what = std::string(direction < 0 ? "breaks" : "strength margin rises") + ": force reaches its strength (|x| " +

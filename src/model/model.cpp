@@ -147,12 +147,13 @@ void compile(Model& m) {
     m.n_roots += static_cast<int>(c.buffer_1.stroke_m.size() + c.buffer_2.stroke_m.size()) - 4;
   }
 
-  // Breakable spring-dampers: one root each (its strength), limits >= 0.
+  // Breakable spring-dampers: a root for the strength, and one for a bearing's lift-off; limits >= 0.
   m.sd_root_offset.clear();
   for (const SpringDamper& e : m.spring_dampers) {
     if (!(e.strength_N.minCoeff() >= 0))
       throw std::invalid_argument("compile: spring-damper '" + e.name + "' strength must be >= 0 (0 = none)");
-    m.sd_root_offset.push_back(e.breakable() ? m.n_roots++ : -1);
+    m.sd_root_offset.push_back(e.breakable() ? m.n_roots : -1);
+    if (e.breakable()) m.n_roots += e.broken == SpringDamper::Broken::Bearing ? 2 : 1;
   }
 
   // Wheel contacts: their bristle states follow the q and v blocks.

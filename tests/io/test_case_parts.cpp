@@ -244,9 +244,7 @@ TEST(CaseParts, MeshCubeRestingOnABaseCarriesItsWeight) {
   const solve::RunResult r = solve::simulate(m, opt, ro, model::reference_state(m), &rec);
   ASSERT_TRUE(r.ok) << r.failure;
   const auto& y = rec.samples.back().y;
-  model::Workspace ws(m);
-  std::vector<double> yd(m.n_state());
-  model::rhs(m, model::Modes{}, model::Part::All, ro.t_end_s, y.data(), yd.data(), ws);
+  const model::Workspace& ws = rec.at_last_sample();
   EXPECT_NEAR(ws.pc_result[0].wrench.force.z(), mass * g, 1e-4 * mass * g) << "the support carries the weight";
   EXPECT_NEAR(y[m.bodies[1].q_offset + 2], 0.2 - delta, 1e-3 * delta) << "at the static penetration W / (k A)";
 }

@@ -87,9 +87,7 @@ Push push_sideways(const model::Model& car, const model::PartContact& c, double 
   const solve::RunResult r = solve::simulate(m, opt, ro, model::reference_state(m), &rec);
   EXPECT_TRUE(r.ok) << r.failure;
   const auto& y = rec.samples.back().y;
-  model::Workspace ws(m);
-  std::vector<double> yd(m.n_state());
-  model::rhs(m, model::Modes{}, model::Part::All, ro.t_end_s, y.data(), yd.data(), ws);
+  const model::Workspace& ws = rec.at_last_sample();
   out.stopped_m = p_B0.y() - y[m.bodies[1].q_offset + 1];
   out.force_y_N = (R_T * ws.pc_result[0].wrench.force).y();
   out.penetration_m = ws.pc_result[0].penetration;
@@ -217,9 +215,7 @@ RailPush push_rail(const io::Case& c, double y_over_q, double t_end_s) {
   const auto& y = rec.samples.back().y;
   out.final_speed_mps = Vec3(y[m.bodies[1].v_offset], y[m.bodies[1].v_offset + 1], y[m.bodies[1].v_offset + 2]).norm();
   // Statics at the end: the forces of every element on the rail balance the push and the load.
-  model::Workspace ws(m);
-  std::vector<double> yd(m.n_state());
-  model::rhs(m, rec.last_modes, model::Part::All, ro.t_end_s, y.data(), yd.data(), ws);
+  const model::Workspace& ws = rec.at_last_sample();
   out.residual_N = ws.force_W[1] + mass * m.gravity_W;
   return out;
 }

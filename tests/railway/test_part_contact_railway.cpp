@@ -64,9 +64,7 @@ TEST(PartContactRailway, DerailedWheelPushedSidewaysIsStoppedByTheSideOfTheRailH
   const solve::RunResult r = solve::simulate(m, opt, ro, model::reference_state(m), &rec);
   ASSERT_TRUE(r.ok) << r.failure;
   const auto& y = rec.samples.back().y;
-  model::Workspace ws(m);
-  std::vector<double> yd(m.n_state());
-  model::rhs(m, model::Modes{}, model::Part::All, ro.t_end_s, y.data(), yd.data(), ws);
+  const model::Workspace& ws = rec.at_last_sample();
   const contact::PartPairResult& res = ws.pc_result[0];
   const double wheel_y = y[m.bodies[1].q_offset + 1];
   const double overlap = wheel_y + face_y - gauge_side;  // > 0: the face is past the gauge side

@@ -26,6 +26,13 @@ class RecordingObserver : public solve::Observer {
     last_modes = modes;
   }
   void event(const model::EventRecord& ev) override { events.push_back(ev); }
+  /// Every intermediate result (element and contact forces) of an RHS evaluation at the last
+  /// sample, in the observer's workspace.
+  const model::Workspace& at_last_sample() {
+    const Sample& s = samples.back();
+    model::rhs(model_, last_modes, model::Part::All, s.t, s.y.data(), ydot_.data(), ws_);
+    return ws_;
+  }
   std::vector<Sample> samples;
   std::vector<model::EventRecord> events;
   model::Modes last_modes;  // the modes at the last sample

@@ -52,6 +52,8 @@ struct SectionDistance {
   double distance = 0.0;
   Vec2 normal = Vec2(0, 1);
 };
+/// By a scan of every edge: the reference the evaluation's run-based version (SectionEdges,
+/// below) is tested against; the contact itself uses that one.
 SectionDistance section_distance(const CrossSection& section, const Vec2& p);
 
 /// Regular n-gon of radius r about (a0, b0) (a cylinder's cross-section), counter-clockwise.

@@ -1,7 +1,8 @@
 // Post-derailment outcome of each car (docs/outputs.md, "Post-derailment outcome"): how far its
 // wheelsets and carbody went from the track centre line after its first derailment, whether a part
 // reached the parapet or the adjacent track, where the carbody came to rest, and which case-file
-// part (device: guard, guide, stopper) carried how much force. Samples are kept per output time;
+// part (device: guard, guide, stopper) carried how much force; on fasteners that can break, how
+// many broke, how far the rails rolled and what the overturning prevention brackets carried. Samples are kept per output time;
 // summary() reads them with the run's derailments. Also writes post_derailment.csv.
 #pragma once
 
@@ -37,6 +38,8 @@ class PostDerailmentObserver : public solve::Observer {
     std::vector<int> parapet_pairs, adjacent_pairs;   // part pairs of this car
     std::vector<std::vector<int>> device_pairs;       // per device
     Vec3 carbody_lo = Vec3::Zero(), carbody_hi = Vec3::Zero();  // carbody part bounds, body frame
+    std::vector<int> rails;                           // rail pieces (bodies)
+    std::vector<int> brackets;                        // overturning prevention brackets (multilinear springs)
   };
   struct Sample {
     double t;
@@ -44,6 +47,8 @@ class PostDerailmentObserver : public solve::Observer {
     double carbody_y, carbody_z, carbody_roll, carbody_nearest_y;  // [m, m, rad, m]
     bool parapet, adjacent;
     std::vector<double> device_N;    // per device: normal force at this sample
+    double rail_roll = 0;            // largest |roll| of a rail piece from its reference, section axes [rad]
+    double brackets_N = 0;           // sum of |force| over the overturning prevention brackets [N]
   };
   const model::Model& m_;
   std::vector<std::string> devices_;

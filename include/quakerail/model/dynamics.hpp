@@ -141,7 +141,8 @@ EventRecord apply_root(const Model& model, Modes& modes, int root, int direction
 /// After events: a coupler's strokes depend on both buffers' segments, so when one buffer switches
 /// the other's stroke can jump past its own breakpoint with no root crossing to report it. Moves
 /// every buffer whose stroke at (t, y) lies outside its segment (beyond the switch hysteresis)
-/// to the segment of its stroke, repeated until consistent; returns one record per switch.
+/// to the segment of its stroke, repeated until consistent; returns one record per switch. Also
+/// sets the bearing of a spring broken at this event as lifted if it is not compressed at (t, y).
 std::vector<EventRecord> settle_coupler_modes(const Model& model, Modes& modes, double t, const double* y,
                                               Workspace& ws);
 

@@ -287,7 +287,8 @@ struct Model {
   std::vector<int> ml_root_offset;  // first root of each multilinear spring
   std::vector<int> wd_root_offset;  // first root of each windowed damper
   std::vector<int> cp_root_offset;  // first root of each coupler (buffer 1, then buffer 2)
-  std::vector<int> sd_root_offset;  // root of each spring-damper's strength (-1: unbreakable)
+  std::vector<int> sd_root_offset;  // first root of each breakable spring-damper (-1: unbreakable):
+                                    // its strength, then (bearing) its pad's lift-off / landing
   int dm_root_offset = 0;           // first derailment root; 3 per monitor (dy-, dy+, dz)
   int se_root_offset = 0;           // first structure-envelope root; 3 per watched body
   std::vector<double> breakpoints_s;  // times where a prescribed motion is not smooth [s]
@@ -317,7 +318,8 @@ struct Modes {
   std::vector<int> ml_segment;       // active segment of each multilinear spring, 0..n_points-2
   std::vector<char> wd_active;       // windowed damper inside its window
   std::vector<int> cp_segment;       // active segment of each coupler buffer, 2 per coupler
-  std::vector<char> sd_broken;       // spring-damper broken (past its strength; never heals)
+  std::vector<char> sd_broken;       // spring-damper: 0 intact, 1 broken (a bearing on its pad),
+                                     // 2 broken bearing lifted off its pad; never heals
   std::vector<int> root_mask_dir;    // per root: 0 = armed, else direction of the last crossing
   // A time inside the current smooth interval of the prescribed motions [s]: it decides which
   // piece of a motion is active (an N-cycle sine on or off), so an integrator restarted at a
