@@ -12,7 +12,7 @@ packages=(
   libyaml-cpp-dev libcli11-dev libfmt-dev nlohmann-json3-dev libtbb-dev libssl-dev libassimp-dev
   libopenmpi-dev openmpi-bin
   python3-matplotlib python3-numpy python3-vtk9
-  libhdf5-dev python3-h5py
+  libhdf5-dev python3-h5py zlib1g-dev python3-yaml
   clang libclang-rt-14-dev
 )
 

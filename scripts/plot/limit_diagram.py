@@ -72,11 +72,22 @@ def main():
     for acc in a.accelerations:
         amp = 1000.0 * acc / (2 * math.pi * f) ** 2
         ax.plot(f, amp, color="0.55", lw=0.8, ls="--")
-        inside = np.nonzero((amp >= y_lo) & (amp <= y_hi))[0]
+        # The label sits on the line where it is well inside the frame (clipped to it).
+        inside = np.nonzero((amp >= y_lo * 1.3) & (amp <= y_hi / 1.3) & (f <= f_lo + 0.85 * (f_hi - f_lo)))[0]
         if inside.size:
-            k = inside[-1]
-            ax.annotate(f"{acc:g} m/s²", (f[k], amp[k]), fontsize=7, color="0.35",
-                        xytext=(2, 2), textcoords="offset points")
+            k = inside[len(inside) * 3 // 4]
+            ax.text(f[k], amp[k], f"{acc:g} m/s²", fontsize=7, color="0.3", ha="center", va="center",
+                    clip_on=True, bbox={"boxstyle": "round,pad=0.15", "fc": "white", "ec": "none", "alpha": 0.85})
+
+    # Which side is which: above a limit curve the car derails, below it it does not (arrows from
+    # the middle point of the first series).
+    pts = next((p_ for _, rows in sorted(cases.items()) for p_ in [[(f_, v) for f_, v, _ in rows if v is not None]] if p_), None)
+    if pts:
+        kw = {"fontsize": 8, "ha": "center", "textcoords": "offset points", "annotation_clip": True,
+              "arrowprops": {"arrowstyle": "<-", "lw": 0.8, "color": "0.2", "shrinkA": 1, "shrinkB": 3}}
+        mid = pts[len(pts) // 2]
+        ax.annotate("derailed", mid, xytext=(0, 30), va="bottom", **kw)
+        ax.annotate("safe", mid, xytext=(0, -30), va="top", **kw)
 
     if a.scale == "loglog":
         ax.set_xscale("log")
@@ -84,7 +95,9 @@ def main():
         y_lo = max(y_lo, 1e-3)
         for axis in (ax.xaxis, ax.yaxis):
             axis.set_major_formatter(ticker.FormatStrFormatter("%g"))
-            axis.set_minor_formatter(ticker.FormatStrFormatter("%g"))
+            # Minor labels at 2, 3 and 5 times a power of ten only, so that they do not overlap.
+            axis.set_minor_formatter(ticker.FuncFormatter(
+                lambda v, _: f"{v:g}" if round(v / 10 ** math.floor(math.log10(v)), 6) in (2.0, 3.0, 5.0) else ""))
     ax.set_ylim(y_lo, y_hi)
     ax.set_xlabel("frequency [Hz]")
     ax.set_ylabel("amplitude just before derailment [mm]")

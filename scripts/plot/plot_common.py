@@ -7,9 +7,16 @@ import matplotlib
 matplotlib.use("Agg")  # files only, no display
 import matplotlib.pyplot as plt  # noqa: E402
 
+matplotlib.rcParams["svg.fonttype"] = "none"  # SVG text stays text (searchable, editable)
+matplotlib.rcParams["pdf.fonttype"] = 42       # TrueType in PDF, editable in vector tools
+
+
+DPI = 300  # raster figures (PNG) for print; SVG and PDF are vector
+
 
 def save(fig, prefix, formats):
-    """Writes fig as PREFIX.<fmt> for each format; SVG without a date so reruns are identical."""
+    """Writes fig as PREFIX.<fmt> for each format (png at 300 dpi, svg, pdf); SVG and PDF without
+    a date so reruns are identical."""
     folder = os.path.dirname(prefix)
     if folder:
         os.makedirs(folder, exist_ok=True)
@@ -19,8 +26,8 @@ def save(fig, prefix, formats):
         if not fmt:
             continue
         path = f"{prefix}.{fmt}"
-        metadata = {"Date": None} if fmt == "svg" else None
-        fig.savefig(path, dpi=150, bbox_inches="tight", metadata=metadata)
+        metadata = {"Date": None} if fmt == "svg" else {"CreationDate": None} if fmt == "pdf" else None
+        fig.savefig(path, dpi=DPI, bbox_inches="tight", metadata=metadata)
         written.append(path)
     plt.close(fig)
     for p in written:

@@ -42,7 +42,7 @@ void read_motions(const View& root, model::Model& m) {
     model::Motion mo;
     mo.name = mv.string("name");
     for (const View& s : mv.list("sines"))
-      mo.sines.push_back({axis_index(s.string("axis")), s.number("amplitude_m"), s.number("frequency_hz"),
+      mo.sines.push_back({axis_index(s.string("axis")), railway::sine_amplitude_m(s), s.number("frequency_hz"),
                           s.number("cycles"), s.number("start_s"), model::sine_start_from_name(s.string("start"))});
     m.motions.push_back(std::move(mo));
   }

@@ -13,7 +13,8 @@ const Schema kSineSchema{
     "N-cycle displacement sine d(t) = A sin(2 pi f (t - t0)) for t0 <= t <= t0 + N/f, else 0.",
     {
         enumeration("axis", {"x", "y", "z"}).def("y").doc("world axis of the displacement"),
-        number("amplitude_m", "m").required().doc("displacement amplitude A"),
+        number("amplitude_m", "m").doc("displacement amplitude A; required unless amplitude_mm is given"),
+        number("amplitude_mm", "mm").doc("the amplitude in millimetres instead (as in excitation.sine); give one of the two"),
         number("frequency_hz", "Hz").min_exclusive(0).max(100).required().doc("frequency f"),
         number("cycles").min_exclusive(0).max(1e6).def("5").doc("number of periods N"),
         number("start_s", "s").min(0).def("0").doc("start time t0"),
@@ -266,6 +267,58 @@ const Schema kCaseSchema{
         map_list("windowed_dampers", &kWindowedDamperSchema).doc("dampers with a relief window"),
     }};
 
+// The examples of the reference; tests/cli/doc_examples.py writes each ```yaml block that starts
+// with `# NAME.yaml` to NAME.yaml and runs every command of the ```bash blocks.
+constexpr const char* kExamples = R"(## Examples
+
+A complete case of the generic level: a 1000 kg mass on a spring-damper over a base shaken
+laterally (two cycles of a 1 Hz, 50 mm sine).
+
+```yaml
+# mass_on_base.yaml
+case:
+  name: mass_on_base
+  description: a mass on a spring-damper over a laterally shaken base
+time:
+  end_s: 3.0
+  output_dt_s: 0.01
+motions:
+  - name: shake
+    sines:
+      - {axis: y, amplitude_m: 0.05, frequency_hz: 1.0, cycles: 2, start_s: 0.2}
+bodies:
+  - name: base
+    kind: prescribed
+    motion: shake
+  - name: mass
+    kind: free
+    mass_kg: 1000
+    inertia_kgm2: [200, 200, 200]
+    position_m: [0, 0, 1.0]
+spring_dampers:
+  - name: mount
+    body_a: base
+    point_a_m: [0, 0, 0.5]
+    body_b: mass
+    point_b_m: [0, 0, -0.5]
+    stiffness_N_per_m: [4.0e4, 4.0e4, 1.0e6]
+    damping_Ns_per_m: [1.0e3, 1.0e3, 1.0e4]
+    preload_N: [0, 0, -9806.65]
+```
+
+Checking and running it, overriding keys from the command line, and the bundled cases:
+
+```bash
+quakerail check mass_on_base.yaml
+quakerail run mass_on_base.yaml -o out/mass --set spring_dampers.mount.stiffness_N_per_m=[2.0e4,2.0e4,1.0e6]
+quakerail run mass_on_base.yaml -o out/mass_heavy --set bodies.mass.mass_kg=1500 --set "motions[0].sines[0].frequency_hz=0.8"
+quakerail check cases/single_car_sine_0p5Hz_520mm.yaml --set derailment.lateral_limit_mm=60
+quakerail run cases/single_car_sine_2Hz.yaml -o out/single_car_2Hz --set time.end_s=0.5 --set outputs.format=both
+quakerail schema > case_file.md
+```
+
+)";
+
 }  // namespace
 
 const Schema& case_schema() { return kCaseSchema; }
@@ -280,7 +333,7 @@ std::string case_reference_markdown() {
          "the key, the allowed range and the unit; all errors of a file are reported together.\n"
          "Any key can be overridden from the command line with `--set KEY=VALUE` (dotted path,\n"
          "list elements by index `bodies[1].mass_kg` or by name `bodies.mass.mass_kg`).\n\n" +
-         schema_markdown(kCaseSchema, 2);
+         std::string(kExamples) + schema_markdown(kCaseSchema, 2);
 }
 
 }  // namespace quakerail::io

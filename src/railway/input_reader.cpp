@@ -150,6 +150,15 @@ TrackParameters read_track(const io::View& v) {
   return t;
 }
 
+double sine_amplitude_m(const io::View& s) {
+  const bool m = s.has("amplitude_m"), mm = s.has("amplitude_mm");
+  if (m == mm)
+    throw InputError(s.issue(mm ? "amplitude_mm" : "amplitude_m",
+                             mm ? "give the amplitude once: amplitude_m or amplitude_mm, not both"
+                                : "missing required key: the amplitude, amplitude_m [m] or amplitude_mm [mm]"));
+  return m ? s.number("amplitude_m") : 1e-3 * s.number("amplitude_mm");
+}
+
 model::Motion read_excitation(const io::View& v, const std::string& case_dir) {
   model::Motion motion;
   motion.name = v.path().empty() ? "excitation" : v.path();
@@ -157,7 +166,7 @@ model::Motion read_excitation(const io::View& v, const std::string& case_dir) {
   // N-cycle sine, amplitude converted from mm once.
   if (v.has("sine")) {
     const io::View s = v.map("sine");
-    motion.sines.push_back({axis_index(s.string("axis")), s.number("amplitude_mm") * 1e-3, s.number("frequency_hz"),
+    motion.sines.push_back({axis_index(s.string("axis")), sine_amplitude_m(s), s.number("frequency_hz"),
                             s.number("cycles"), s.number("start_s"), model::sine_start_from_name(s.string("start"))});
   }
 

@@ -199,7 +199,8 @@ RailwaySchemas::RailwaySchemas() {
   sine = {"excitation sine", "N-cycle displacement sine of the section, d(t) = A sin(2 pi f (t - t0)) for t0 <= t <= t0 + N/f, else 0.", {
       enumeration("axis", {"x", "y", "z"}).def("y").doc("track-frame axis of the displacement (y = lateral)"),
       number("frequency_hz", "Hz").min_exclusive(0).max(100).required().doc("frequency f"),
-      number("amplitude_mm", "mm").min(-10000).max(10000).required().doc("displacement amplitude A (mm here, m inside)"),
+      number("amplitude_mm", "mm").min(-10000).max(10000).doc("displacement amplitude A (mm here, m inside); required unless amplitude_m is given"),
+      number("amplitude_m", "m").min(-10).max(10).doc("the amplitude in metres instead (as in motions[].sines[]); give one of the two"),
       number("cycles").min_exclusive(0).max(1e6).def("5").doc("number of periods N"),
       number("start_s", "s").min(0).def("0").doc("start time t0"),
       enumeration("start", {"co_moving", "at_rest", "tapered"}).def("co_moving")

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <set>
 #include <stdexcept>
+#include <utility>
 
 #include "quakerail/common/share_dir.hpp"
 
@@ -78,10 +79,16 @@ std::vector<PlotJob> plot_jobs(const std::string& results_dir, const PlotOptions
                                   (e.path().filename() == "timeseries.h5" && !fs::exists(e.path().parent_path() / "timeseries.csv"))))
         run_dirs.push_back(e.path().parent_path());
   std::sort(run_dirs.begin() + (run_dirs.empty() || run_dirs.front() != dir ? 0 : 1), run_dirs.end());
-  for (const auto& r : run_dirs)
-    jobs.push_back({{opt.python, script("time_histories.py"), r.string(), "--out", (r / "figures").string(),
-                     "--formats", opt.formats},
-                    "time histories of " + r.string()});
+  for (const auto& r : run_dirs) {
+    PlotJob job{{opt.python, script("time_histories.py"), r.string(), "--out", (r / "figures").string(), "--formats", opt.formats},
+                "time histories of " + r.string()};
+    for (const auto& [flag, values] : {std::pair{"--groups", &opt.groups}, std::pair{"--channels", &opt.channels}}) {
+      if (values->empty()) continue;
+      job.argv.emplace_back(flag);
+      job.argv.insert(job.argv.end(), values->begin(), values->end());
+    }
+    jobs.push_back(std::move(job));
+  }
 
   if (jobs.empty()) throw std::runtime_error(results_dir + " has no limits.csv, fragility.csv, timeseries.csv or timeseries.h5");
   return jobs;

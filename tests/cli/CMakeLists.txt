@@ -40,6 +40,9 @@ add_test(NAME cli.study_fragility_demo_parses COMMAND quakerail sweep ${cases}/s
 set_tests_properties(cli.study_fragility_demo_parses PROPERTIES PASS_REGULAR_EXPRESSION "fragility_demo_single_car: 3 tasks \\(3 records x 3 levels of pga\\)")
 add_test(NAME cli.vtk_single_car_opens_in_vtk COMMAND ${CMAKE_COMMAND} -E env
          sh -c "$<TARGET_FILE:quakerail> run ${cases}/single_car_sine_2Hz.yaml -o ${CMAKE_CURRENT_BINARY_DIR}/vtk_car --force --set time.end_s=0.3 --vtk --vtk-dt 0.1 && /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/read_vtk.py ${CMAKE_CURRENT_BINARY_DIR}/vtk_car/vtk/animation.pvd 16")
+# A train with unexcited sections: those are the static part (static.vtp, written once).
+add_test(NAME cli.vtk_three_car_static_part COMMAND ${CMAKE_COMMAND} -E env
+         sh -c "$<TARGET_FILE:quakerail> run ${cases}/three_car_car1_only_0p5Hz_520mm.yaml -o ${CMAKE_CURRENT_BINARY_DIR}/vtk_train --force --set time.end_s=0.3 --vtk --vtk-dt 0.1 && /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/read_vtk.py ${CMAKE_CURRENT_BINARY_DIR}/vtk_train/vtk/animation.pvd 46 2")
 # Rejected inputs: exit code 2 and the message (file:line), never an abort (expect_rejected.cmake).
 function(quakerail_cli_rejects name input message)
   add_test(NAME cli.rejects_${name} COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:quakerail>
@@ -124,3 +127,10 @@ add_test(NAME cli.resume_with_a_case COMMAND ${CMAKE_COMMAND} -E chdir ${CMAKE_C
 set_tests_properties(cli.resume_with_a_case PROPERTIES DEPENDS cli.resume_without_checkpoint)
 set_tests_properties(cli.resume_without_checkpoint PROPERTIES PASS_REGULAR_EXPRESSION "no checkpoint in.*exit-2")
 set_tests_properties(cli.resume_with_a_case PROPERTIES PASS_REGULAR_EXPRESSION "give no case file.*exit-2")
+# Figures fit for a report (issue 18): 300 dpi PNG + SVG, threshold lines from the case,
+# --channels / --groups, a generic case, bad selections exit 2 (plot_figures.py).
+add_test(NAME cli.plot_figures COMMAND ${CMAKE_COMMAND} -E chdir ${CMAKE_CURRENT_BINARY_DIR}
+         sh -c "$<TARGET_FILE:quakerail> run ${cases}/single_car_sine_2Hz.yaml -o plot_car --force --set time.end_s=0.5 > /dev/null && $<TARGET_FILE:quakerail> run ${cases}/two_body_stopper_damper.yaml -o plot_generic --force --set time.end_s=3 > /dev/null && /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/plot_figures.py $<TARGET_FILE:quakerail> plot_car plot_generic")
+# The examples of the case-file reference and of docs/outputs.md run (doc_examples.py).
+add_test(NAME cli.doc_examples_run COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/doc_examples.py $<TARGET_FILE:quakerail>
+         ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/doc_examples 0.3 ${PROJECT_SOURCE_DIR}/docs/case_file.md ${PROJECT_SOURCE_DIR}/docs/outputs.md)

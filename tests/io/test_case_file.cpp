@@ -105,3 +105,43 @@ TEST(CaseFile, MissingFileIsNamed) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/case.yaml"), std::string::npos) << e.what();
   }
 }
+
+// A sine's amplitude is accepted as amplitude_m or amplitude_mm, in motions and in the excitation
+// (the two levels used different units); exactly one of them.
+TEST(CaseFile, SineAmplitudeInMetresOrMillimetres) {
+  const std::string with_m = std::string(kGood) + "motions:\n  - name: shake\n    sines:\n      - {axis: y, amplitude_m: 0.03, frequency_hz: 1}\n";
+  const io::Case in_m = io::load_case_text(with_m, "m.yaml");
+  const io::Case in_mm = io::load_case_text(replace(with_m, "amplitude_m: 0.03", "amplitude_mm: 30"), "mm.yaml");
+  ASSERT_EQ(in_m.model.motions.size(), 1u);
+  ASSERT_EQ(in_mm.model.motions.size(), 1u);
+  EXPECT_DOUBLE_EQ(in_m.model.motions[0].sines[0].amplitude_m, 0.03);
+  EXPECT_DOUBLE_EQ(in_mm.model.motions[0].sines[0].amplitude_m, 0.03);
+  const std::string both = error_of(replace(with_m, "amplitude_m: 0.03", "amplitude_m: 0.03, amplitude_mm: 30"));
+  EXPECT_NE(both.find("motions[0].sines[0].amplitude_mm"), std::string::npos) << both;
+  EXPECT_NE(both.find("not both"), std::string::npos) << both;
+  const std::string none = error_of(replace(with_m, "amplitude_m: 0.03, ", ""));
+  EXPECT_NE(none.find("bad.yaml:19:9: error: motions[0].sines[0].amplitude_m"), std::string::npos) << none;
+  EXPECT_NE(none.find("amplitude_m [m] or amplitude_mm [mm]"), std::string::npos) << none;
+
+  // The railway excitation: amplitude_mm: 80 and amplitude_m: 0.08 give the same section motion.
+  const std::string car = std::string(QUAKERAIL_SOURCE_DIR) + "/cases/single_car_sine_2Hz.yaml";
+  std::ifstream in(car);
+  std::stringstream text;
+  text << in.rdbuf();
+  const io::Case car_mm = io::load_case_text(text.str(), car);
+  const io::Case car_m = io::load_case_text(replace(text.str(), "amplitude_mm: 80", "amplitude_m: 0.08"), car);
+  int sines = 0;
+  ASSERT_EQ(car_m.model.motions.size(), car_mm.model.motions.size());
+  for (size_t k = 0; k < car_m.model.motions.size(); ++k)
+    for (size_t j = 0; j < car_m.model.motions[k].sines.size(); ++j, ++sines)
+      EXPECT_DOUBLE_EQ(car_m.model.motions[k].sines[j].amplitude_m, car_mm.model.motions[k].sines[j].amplitude_m);
+  EXPECT_GT(sines, 0);
+  std::string e;
+  try {
+    io::load_case_text(text.str(), car, {"excitation.sine.amplitude_m=0.08"});
+  } catch (const InputError& err) {
+    e = err.what();
+  }
+  EXPECT_NE(e.find("excitation.sine.amplitude_mm"), std::string::npos) << e;
+  EXPECT_NE(e.find("not both"), std::string::npos) << e;
+}

@@ -49,6 +49,11 @@ TrackParameters read_track(const io::View& track);
 /// the case file line of the record for unreadable or malformed record files.
 model::Motion read_excitation(const io::View& excitation, const std::string& case_dir);
 
+/// The amplitude of a sine (`motions[].sines[]` or `excitation.sine`) in metres: from
+/// `amplitude_m` or `amplitude_mm`, whichever is written (both keys are accepted in both places).
+/// Throws InputError at the sine if neither or both are given.
+double sine_amplitude_m(const io::View& sine);
+
 /// The key reference of the three schemas in Markdown (headings at `heading_level`), as embedded
 /// in docs/vehicle_model.md.
 std::string railway_reference_markdown(int heading_level = 3);

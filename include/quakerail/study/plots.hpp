@@ -3,9 +3,11 @@
 //                      of constant acceleration) and limit_ratio.py (each case / the reference case)
 //   fragility.csv   -> fragility.py (probability of derailment vs the intensity measure, the
 //                      lognormal fit and its bootstrap band)
-//   timeseries.csv  -> time_histories.py (wheel/rail displacement, carbody, coupler buffers, yaw
-//                      damper; only the groups whose channels exist)
-// Figures go to <folder>/figures/ as PNG and SVG.
+//   timeseries.csv  -> time_histories.py (excitation, wheel/rail displacement, carbody relative to
+//                      the section, Y/Q and ΔQ/Q, coupler buffers, yaw damper; only the figures
+//                      whose channels exist; a generic case: one figure per channel group), or the
+//                      channels / channel groups asked for
+// Figures go to <folder>/figures/ as PNG (300 dpi) and SVG (and PDF on request).
 #pragma once
 
 #include <string>
@@ -25,7 +27,9 @@ struct PlotOptions {
   std::string python = default_python();
   std::string reference_case = "single_car";   ///< denominator of limit_ratio.py
   std::string scale = "loglog";                ///< limit diagram axes: loglog | linear
-  std::string formats = "png,svg";
+  std::string formats = "png,svg";             ///< png (300 dpi), svg, pdf
+  std::vector<std::string> channels;           ///< time histories of these channels only (globs, or re:REGEX)
+  std::vector<std::string> groups;             ///< time histories of these channel groups (docs/outputs.md)
 };
 
 /// One script call: argv[0] is the Python, argv[1] the script.
