@@ -9,8 +9,9 @@ Without --groups / --channels, the report figures whose channels exist:
                roll, with the section's displacement (the excitation) drawn beside them
   safety       Y/Q, ΔQ/Q and wheel lift per wheel
   coupler      coupler buffer forces in X, Y, Z
-  yaw_damper   yaw damper force and stroke with the case's relief stroke (train.yaw_damper.relief_mm)
-and, for a generic case (no carN.* channels), one figure per channel group.
+  yaw_damper   force and stroke of the dampers (*damper.force_N, *damper.stroke_m) with the case's
+               relief stroke (train.yaw_damper.relief_mm, windowed_dampers[].window_lo_m/hi_m)
+and, for a generic case (no carN.* channels), also one figure per channel group.
 Trains get one wheel_rail and safety figure per car (..._car1, ...), coloured by wheelset, solid
 = left wheel, dashed = right. The derailment time from RUNDIR/summary.json is marked.
 
@@ -102,7 +103,6 @@ def report_figures(names, col, lim, carbody_glob):
     if sections:
         figs["excitation"] = channel_panels([f"{s}.{q}" for q in ("dy_m", "dz_m", "ay_mps2", "az_mps2") for s in sections
                                              if np.any(col.get(f"{s}.{q}", np.zeros(1)) != 0)], col)
-    cars = sorted({cg.car_of(n) for n in names if cg.car_of(n)}, key=cg.natural_key) or [None]
 
     def wheel_limits(s):
         if s == "dy_rel_m" and "lateral_mm" in lim:
@@ -112,6 +112,7 @@ def report_figures(names, col, lim, carbody_glob):
         return []
 
     for fig, suffixes in (("wheel_rail", ("dz_rel_m", "dy_rel_m")), ("safety", ("Y_Q", "dQ_Q", "lift_m"))):
+        cars = sorted({cg.car_of(n) for n in names if cg.suffix(n) in suffixes and cg.car_of(n)}, key=cg.natural_key) or [None]
         for car in cars:
             chans = [n for n in names if cg.suffix(n) in suffixes and (car is None or cg.car_of(n) == car)]
             chans.sort(key=lambda n: suffixes.index(cg.suffix(n)))
@@ -154,12 +155,13 @@ def report_figures(names, col, lim, carbody_glob):
     coupler = [n for n in names if cg.group_of(n, names) == "couplers" and cg.suffix(n) in ("fx_N", "fy_N", "fz_N")]
     if coupler:
         figs["coupler"] = channel_panels(sorted(coupler, key=lambda n: cg.suffix(n)), col)
-    dampers = [n for n in names if "yaw_damper" in n and n.endswith((".damper.force_N", ".damper.stroke_m"))]
+    dampers = [n for n in names if n.endswith(("damper.force_N", "damper.stroke_m"))]
     if dampers:
         def relief(s):
             if s != "stroke_m":
                 return []
-            return [(v, f"relief stroke {v:+g} mm") for lo, hi in lim.get("relief_mm", {}).values() for v in (lo, hi)][:2]
+            windows = {w for pat, w in lim.get("relief_mm", {}).items() if any(cg.matches(n.rsplit(".", 1)[0], [pat]) for n in dampers)}
+            return [(v, f"relief stroke {v:+g} mm") for lo, hi in sorted(windows) for v in (lo, hi)]
         figs["yaw_damper"] = channel_panels(sorted(dampers, key=lambda n: cg.suffix(n)), col, relief)
     return {k: v for k, v in figs.items() if v}
 
@@ -263,7 +265,10 @@ def main():
         what += (" in " if what else "") + (f"groups {' '.join(groups)}" if groups else "")
     else:
         railway = any(cg.car_of(n) for n in names)
-        figs = report_figures(names, col, lim, a.carbody) if railway else group_figures(names, col, cg.GROUPS, lim)
+        figs = report_figures(names, col, lim, a.carbody)
+        if not railway:  # a generic case: the figures that apply, and one per channel group
+            figs.pop("excitation", None)
+            figs.update(group_figures(names, col, cg.GROUPS, lim))
         what = "any channel group"
     if not figs:
         print(f"{path}: no channel matches {what}", file=sys.stderr)

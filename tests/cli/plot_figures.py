@@ -102,9 +102,11 @@ assert "wheel" in out and "safety" in out, out
 out = plot(railway, "--formats", "jpg", code=2)
 assert "unknown figure format 'jpg'" in out, out
 
-# A generic case: one figure per channel group present, the relief window from the case.
+# A generic case: one figure per channel group present (and the carbody and damper figures, as
+# its bodies and dampers have those names), the relief window from the case.
 plot(generic)
 gen = figures(generic, "png")
-assert gen == ["bodies", "elements", "section"], gen
+assert gen == ["bodies", "carbody", "elements", "section", "yaw_damper"], gen
 assert "window +20 mm" in svg(generic, "elements"), "relief window of relief_damper not drawn"
+assert "relief stroke -20 mm" in svg(generic, "yaw_damper"), "relief window of relief_damper not drawn"
 print(f"railway figures {png}, generic figures {gen}, 300 dpi")
