@@ -136,7 +136,7 @@ def main():
     ax.set_title("(c) viaduct cross-section (section frame)")
     fig.tight_layout()
     out = a.output or os.path.join(a.outdir, "post_derailment.png")
-    fig.savefig(out, dpi=200)
+    fig.savefig(out, dpi=300)  # as plot_common.DPI
     print(out)
 
 

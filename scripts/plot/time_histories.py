@@ -166,11 +166,13 @@ def report_figures(names, col, lim, carbody_glob):
     return {k: v for k, v in figs.items() if v}
 
 
-def group_figures(names, col, groups, lim):
-    """{group (per car for trains' wheel groups): [Panel]} of the channels in `names`."""
+def group_figures(names, col, groups, lim, keep_zero=False):
+    """{group (per car for trains' wheel groups): [Panel]} of the channels in `names`; channels
+    that are zero throughout are left out unless keep_zero (they were asked for by name)."""
     figs = {}
     for g in groups:
-        chans = [n for n in names if n != "t_s" and cg.group_of(n, names) == g]
+        chans = [n for n in names if n != "t_s" and cg.group_of(n, names) == g
+                 and (keep_zero or np.any(np.nan_to_num(col[n]) != 0))]
         if not chans:
             continue
         cars = sorted({cg.car_of(n) for n in chans if cg.car_of(n)}, key=cg.natural_key)
@@ -258,7 +260,7 @@ def main():
     patterns = cg.split_patterns(a.channels)
     if patterns or groups:
         chosen = [n for n in names if n != "t_s" and (not patterns or cg.matches(n, patterns))]
-        figs = group_figures(chosen, col, groups or cg.GROUPS, lim)
+        figs = group_figures(chosen, col, groups or cg.GROUPS, lim, keep_zero=bool(patterns))
         if patterns and not groups and figs:  # one figure of the chosen channels, whatever their group
             figs = {"channels": [pn for f in figs.values() for pn in f]}
         what = f"channels {' '.join(patterns)}" if patterns else ""

@@ -110,3 +110,17 @@ assert gen == ["bodies", "carbody", "elements", "section", "yaw_damper"], gen
 assert "window +20 mm" in svg(generic, "elements"), "relief window of relief_damper not drawn"
 assert "relief stroke -20 mm" in svg(generic, "yaw_damper"), "relief window of relief_damper not drawn"
 print(f"railway figures {png}, generic figures {gen}, 300 dpi")
+
+# A limit diagram: the guide lines labelled (inside the frame), which side derails, 300 dpi.
+sweep = os.path.join(os.path.dirname(os.path.abspath(generic)), "plot_limits")
+os.makedirs(sweep, exist_ok=True)
+with open(os.path.join(sweep, "limits.csv"), "w") as f:
+    f.write("case,frequency_hz,limit_amplitude_mm,first_derailing_amplitude_mm\n"
+            "single_car,0.5,520,540\nsingle_car,1.0,180,190\nsingle_car,2.0,60,65\n")
+plot(sweep)
+lim = svg(sweep, "limit_diagram")
+for text in ("derailed", "safe", "5 m/s²", "10 m/s²", "15 m/s²", "frequency [Hz]", "amplitude just before derailment [mm]"):
+    assert text in lim, f"limit_diagram.svg lacks '{text}'"
+dpi = png_dpi(os.path.join(sweep, "figures", "limit_diagram.png"))
+assert all(abs(d - 300) < 0.1 for d in dpi), f"limit_diagram.png: {dpi} dpi"
+print("limit diagram: guide lines labelled, derailed/safe marked, 300 dpi")
