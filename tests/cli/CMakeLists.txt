@@ -131,6 +131,8 @@ set_tests_properties(cli.resume_with_a_case PROPERTIES PASS_REGULAR_EXPRESSION "
 # --channels / --groups, a generic case, bad selections exit 2 (plot_figures.py).
 add_test(NAME cli.plot_figures COMMAND ${CMAKE_COMMAND} -E chdir ${CMAKE_CURRENT_BINARY_DIR}
          sh -c "$<TARGET_FILE:quakerail> run ${cases}/single_car_sine_2Hz.yaml -o plot_car --force --set time.end_s=0.5 > /dev/null && $<TARGET_FILE:quakerail> run ${cases}/two_body_stopper_damper.yaml -o plot_generic --force --set time.end_s=3 > /dev/null && /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/plot_figures.py $<TARGET_FILE:quakerail> plot_car plot_generic")
-# The examples of the case-file reference and of docs/outputs.md run (doc_examples.py).
+# The examples of the case-file reference, docs/outputs.md and docs/ground_motions.md run
+# (doc_examples.py); the synth example reproduces the bundled synthetic records.
 add_test(NAME cli.doc_examples_run COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/doc_examples.py $<TARGET_FILE:quakerail>
-         ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/doc_examples 0.3 ${PROJECT_SOURCE_DIR}/docs/case_file.md ${PROJECT_SOURCE_DIR}/docs/outputs.md)
+         ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/doc_examples 0.3 ${PROJECT_SOURCE_DIR}/docs/case_file.md ${PROJECT_SOURCE_DIR}/docs/outputs.md
+         ${PROJECT_SOURCE_DIR}/docs/ground_motions.md)

@@ -2,15 +2,17 @@
 
 Usage: /usr/bin/python3 doc_examples.py QUAKERAIL SOURCE_DIR WORK_DIR END_S DOC.md [DOC.md ...]
 
-In WORK_DIR (emptied; `cases` links to SOURCE_DIR/cases, `quakerail` is on PATH):
+In WORK_DIR (emptied; `cases` a copy of SOURCE_DIR/cases, `quakerail` is on PATH):
   ```yaml blocks starting with `# NAME.yaml`  are written to NAME.yaml;
   other ```yaml blocks (fragments such as `outputs:`) replace those top-level keys of
                                                cases/two_body_stopper_damper.yaml and are checked;
   ```bash blocks                               every line (after `\\` joins, without comments) is
-                                               run with sh; each must start with `quakerail`, and
+                                               run with sh; each must start with `quakerail` (or
+                                               `build/quakerail`), and
                                                `quakerail run` gets `--set time.end_s=END_S` unless
                                                it sets time.end_s itself.
-Fails (exit 1) on the first command that exits nonzero, naming the document and its line.
+Fails (exit 1) on the first command that exits nonzero, naming the document and its line, and
+if a file an example wrote under cases/ differs from the bundled one.
 """
 import os
 import re
@@ -23,7 +25,7 @@ import yaml
 exe, source, work, end_s, docs = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4], sys.argv[5:]
 shutil.rmtree(work, ignore_errors=True)
 os.makedirs(os.path.join(work, "bin"))
-os.symlink(os.path.join(source, "cases"), os.path.join(work, "cases"))
+shutil.copytree(os.path.join(source, "cases"), os.path.join(work, "cases"), symlinks=True)  # examples may write there
 os.symlink(os.path.abspath(exe), os.path.join(work, "bin", "quakerail"))
 env = dict(os.environ, PATH=os.path.join(work, "bin") + os.pathsep + os.environ.get("PATH", ""))
 
@@ -74,6 +76,7 @@ for doc in docs:
                 cmd = re.sub(r"\s+#.*$", "", cmd).strip()
                 if not cmd or cmd.startswith("#"):
                     continue
+                cmd = re.sub(r"^build/quakerail ", "quakerail ", cmd)
                 if not cmd.startswith("quakerail "):
                     sys.exit(f"{where}: not a quakerail command: {cmd}")
                 if re.match(r"quakerail run\b", cmd) and "time.end_s" not in cmd:
@@ -82,4 +85,14 @@ for doc in docs:
                 ran += 1
 if ran == 0:
     sys.exit(f"no example found in {' '.join(docs)}")
+# An example that writes into cases/ (e.g. the command that made the bundled synthetic records)
+# must reproduce the bundled files byte for byte.
+for root, _, files in os.walk(os.path.join(work, "cases")):
+    for name in files:
+        mine = os.path.join(root, name)
+        bundled = os.path.join(source, os.path.relpath(mine, work))
+        if os.path.islink(mine):
+            continue
+        if not os.path.exists(bundled) or open(mine, "rb").read() != open(bundled, "rb").read():
+            sys.exit(f"{os.path.relpath(mine, work)}: an example wrote it and it differs from the bundled file")
 print(f"{ran} examples ran")
