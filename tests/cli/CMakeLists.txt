@@ -39,7 +39,7 @@ add_test(NAME cli.study_fragility_demo_parses COMMAND quakerail sweep ${cases}/s
          -o ${CMAKE_CURRENT_BINARY_DIR}/fragility_demo --limits-only -q)
 set_tests_properties(cli.study_fragility_demo_parses PROPERTIES PASS_REGULAR_EXPRESSION "fragility_demo_single_car: 3 tasks \\(3 records x 3 levels of pga\\)")
 add_test(NAME cli.vtk_single_car_opens_in_vtk COMMAND ${CMAKE_COMMAND} -E env
-         sh -c "$<TARGET_FILE:quakerail> run ${cases}/single_car_sine_2Hz.yaml -o ${CMAKE_CURRENT_BINARY_DIR}/vtk_car --force --set time.end_s=0.3 --vtk --vtk-dt 0.1 && /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/read_vtk.py ${CMAKE_CURRENT_BINARY_DIR}/vtk_car/vtk/animation.pvd 16")
+         sh -c "$<TARGET_FILE:quakerail> run ${cases}/single_car_sine_2Hz.yaml -o ${CMAKE_CURRENT_BINARY_DIR}/vtk_car --force --set time.end_s=0.3 --vtk --vtk-dt 0.1 && /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/read_vtk.py ${CMAKE_CURRENT_BINARY_DIR}/vtk_car/vtk/animation.pvd 16 0 10")
 # A train with unexcited sections: those are the static part (static.vtp, written once).
 add_test(NAME cli.vtk_three_car_static_part COMMAND ${CMAKE_COMMAND} -E env
          sh -c "$<TARGET_FILE:quakerail> run ${cases}/three_car_car1_only_0p5Hz_520mm.yaml -o ${CMAKE_CURRENT_BINARY_DIR}/vtk_train --force --set time.end_s=0.3 --vtk --vtk-dt 0.1 && /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/read_vtk.py ${CMAKE_CURRENT_BINARY_DIR}/vtk_train/vtk/animation.pvd 46 2")

@@ -1,6 +1,6 @@
 """Opens a quakerail animation with VTK's own readers: the .pvd index and every file it lists.
 
-Usage: /usr/bin/python3 read_vtk.py OUTDIR/vtk/animation.pvd MOVING_BODIES [STATIC_BODIES]
+Usage: /usr/bin/python3 read_vtk.py OUTDIR/vtk/animation.pvd MOVING_BODIES [STATIC_BODIES [MIN_WIDTH_M]]
 Checks that every file is VTK XML binary (zlib-compressed raw appended data, no ASCII arrays),
 that each body frame parses with one piece per moving body and triangles, that the bodies move,
 that the static part is one file written once, and that the names are zero-padded (they sort in
@@ -21,6 +21,7 @@ import vtk
 
 pvd, moving = sys.argv[1], int(sys.argv[2])
 static_bodies = int(sys.argv[3]) if len(sys.argv) > 3 else 0
+min_width_m = float(sys.argv[4]) if len(sys.argv) > 4 else 0.0  # lateral extent of the first frame
 vtk_dir = os.path.dirname(pvd)
 out_dir = os.path.dirname(vtk_dir)
 datasets = ET.parse(pvd).getroot().findall("./Collection/DataSet")
@@ -60,6 +61,7 @@ for name in frames:
     assert out.GetNumberOfPolys() >= 12 * moving, f"{name}: {out.GetNumberOfPolys()} triangles"
     assert out.GetCellData().GetArray("body") is not None, f"{name}: no body array"
     bounds.append(out.GetBounds())
+assert bounds[0][3] - bounds[0][2] >= min_width_m, f"first frame {bounds[0][3] - bounds[0][2]:.2f} m across, expected >= {min_width_m} m (the viaduct)"
 moved = max(abs(b[2] - bounds[0][2]) for b in bounds)
 assert moved > 1e-3, "bodies do not move between frames"
 
