@@ -13,7 +13,8 @@ Without --groups / --channels, the report figures whose channels exist:
                relief stroke (train.yaw_damper.relief_mm, windowed_dampers[].window_lo_m/hi_m)
 and, for a generic case (no carN.* channels), also one figure per channel group.
 Trains get one wheel_rail and safety figure per car (..._car1, ...), coloured by wheelset, solid
-= left wheel, dashed = right. The derailment time from RUNDIR/summary.json is marked.
+= left wheel, dashed = right. The first derailment from RUNDIR/summary.json (in a per-car figure:
+of that car) is marked with its time and wheel.
 
 --groups G ...    one figure per channel group of docs/outputs.md (bodies section floor elements
                   couplers wheels safety), one panel per quantity
@@ -191,7 +192,17 @@ def group_figures(names, col, groups, lim, keep_zero=False):
     return figs
 
 
-def draw(name, panels, t, t_derail, out, formats):
+def first_derailment(summary, car=None):
+    """(t, wheel) of the first derailment criterion reached (by a wheel of `car`), else None."""
+    hits = [(c["t_s"], c["wheel"]) for c in summary.get("derailment_criteria") or []
+            if car is None or c["wheel"].startswith(car + ".")]
+    d = summary.get("derailment")
+    if car is None and not hits and d:
+        hits = [(d["t_s"], d.get("wheel", ""))]
+    return min(hits) if hits else None
+
+
+def draw(name, panels, t, derail, out, formats):
     fig, axes = plt.subplots(len(panels), 1, figsize=(7.0, 0.6 + 2.0 * len(panels)), sharex=True, squeeze=False,
                              layout="constrained")
     first_labels = [label for label, _, _ in panels[0].lines]  # one legend when every panel has the same lines
@@ -207,9 +218,10 @@ def draw(name, panels, t, t_derail, out, formats):
             vals = [v for v, _ in pn.limits]
             pad = 0.08 * (max(hi, *vals) - min(lo, *vals))
             ax.set_ylim(min(lo, min(vals) - pad), max(hi, max(vals) + pad))
-        if t_derail is not None:
+        if derail is not None:
+            t_derail, wheel = derail
             ax.axvline(t_derail, color="k", lw=0.7, ls=":")
-            ax.annotate(f"derailed {t_derail:.3f} s", (t_derail, 0.97), xycoords=("data", "axes fraction"),
+            ax.annotate(f"derailed {t_derail:.3f} s ({wheel})", (t_derail, 0.97), xycoords=("data", "axes fraction"),
                         xytext=(3, 0), textcoords="offset points", ha="left", va="top", fontsize=7)
         ax.set_ylabel(f"{pn.symbol} [{pn.unit}]", fontsize=8)
         ax.set_title(pn.quantity, fontsize=8, loc="left")
@@ -252,8 +264,7 @@ def main():
         col = {n: v[keep] for n, v in col.items()}
     t = col["t_s"]
     summary = os.path.join(a.run_dir, "summary.json")
-    d = json.load(open(summary)).get("derailment") if os.path.exists(summary) else None
-    t_derail = d.get("t_s") if d else None
+    summary = json.load(open(summary)) if os.path.exists(summary) else {}
     lim = cg.thresholds(a.run_dir)
     out = a.out or os.path.join(a.run_dir, "figures")
 
@@ -276,7 +287,8 @@ def main():
         print(f"{path}: no channel matches {what}", file=sys.stderr)
         sys.exit(2)
     for name, panels in figs.items():
-        draw(name, panels, t, t_derail, out, a.formats)
+        car = name.rsplit("_", 1)[-1] if cg.car_of(name.rsplit("_", 1)[-1] + ".") else None  # wheel_rail_car2
+        draw(name, panels, t, first_derailment(summary, car), out, a.formats)
 
 
 if __name__ == "__main__":

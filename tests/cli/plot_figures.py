@@ -5,6 +5,7 @@ Usage: /usr/bin/python3 plot_figures.py QUAKERAIL RAILWAY_RUN_DIR GENERIC_RUN_DI
 (RAILWAY_RUN_DIR: a short single-car run; GENERIC_RUN_DIR: cases/two_body_stopper_damper.yaml)
 """
 import glob
+import json
 import os
 import shutil
 import struct
@@ -62,6 +63,9 @@ wr = svg(railway, "wheel_rail")
 for text in ("lateral criterion +70 mm", "lateral criterion -70 mm", "drop criterion -50 mm",
              "wheel/rail relative lateral displacement", "Δy [mm]", "time t [s]", "wheelset1.left"):
     assert text in wr, f"wheel_rail.svg lacks '{text}'"
+first = min(json.load(open(os.path.join(railway, "summary.json")))["derailment_criteria"], key=lambda c: c["t_s"])
+mark = f"derailed {first['t_s']:.3f} s ({first['wheel']})"
+assert mark in wr, f"wheel_rail.svg lacks the derailment mark '{mark}'"
 cb = svg(railway, "carbody")
 for text in ("car1.carbody − car1.section", "car1.section (excitation)", "carbody lateral displacement relative to the track section", "y − d_y [mm]"):
     assert text in cb, f"carbody.svg lacks '{text}'"
@@ -124,3 +128,5 @@ for text in ("derailed", "safe", "5 m/s²", "10 m/s²", "15 m/s²", "frequency [
 dpi = png_dpi(os.path.join(sweep, "figures", "limit_diagram.png"))
 assert all(abs(d - 300) < 0.1 for d in dpi), f"limit_diagram.png: {dpi} dpi"
 print("limit diagram: guide lines labelled, derailed/safe marked, 300 dpi")
+out = plot(sweep, "--channels", "car1.*", code=2)
+assert "no timeseries.csv or timeseries.h5" in out, out
