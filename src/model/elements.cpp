@@ -99,6 +99,10 @@ SpringDamperKinematics spring_damper_kinematics(const SpringDamper& e, const Wor
   return k;
 }
 
+double bearing_compression_m(const SpringDamper& e, const SpringDamperKinematics& k) {
+  return -(e.preload_N.z() + e.stiffness_N_per_m.z() * k.stroke_F.z()) / e.stiffness_N_per_m.z();
+}
+
 Vec3 spring_damper_force_F(const SpringDamper& e, const SpringDamperKinematics& k) {
   return e.preload_N + e.stiffness_N_per_m.cwiseProduct(k.stroke_F) + e.damping_Ns_per_m.cwiseProduct(k.rdot_F);
 }
@@ -119,9 +123,11 @@ static void apply_spring_damper(const SpringDamper& e, const Modes& modes, size_
   ws.sd_force_F[k] = f_F;
 }
 
-// Bearing of a broken spring on its pad: N = max(0, -(preload + K s + C ds/dt)_z) pushes the points
-// apart along F's z; the bristle force with normal force N opposes the slip of b on a in F's x-y
-// plane. Lift-off and landing (N through 0) are events (Modes::sd_broken 1 <-> 2).
+// Bearing of a broken spring on its pad: with delta its elastic compression (dynamics.hpp), the
+// normal force N = K_z delta + C_z min(1, delta / ramp) d(delta)/dt, at least 0, pushes the points
+// apart along F's z (the damping ramps in, as in the part contact, so that N has no jump at
+// landing); the bristle force with normal force N opposes the slip of b on a in F's x-y plane.
+// Lift-off and landing (delta through 0) are events (Modes::sd_broken 1 <-> 2).
 void apply_spring_bearings(const Model& m, const Modes& modes, Part part, const double* y, double* ydot,
                            Workspace& ws) {
   for (size_t k = 0; k < m.spring_dampers.size(); ++k) {
@@ -135,8 +141,9 @@ void apply_spring_bearings(const Model& m, const Modes& modes, Part part, const 
       continue;
     }
     const SpringDamperKinematics kin = spring_damper_kinematics(e, ws);
-    const double f_z = spring_damper_force_F(e, kin).z();
-    const double N = std::max(0.0, -f_z);
+    const double delta = bearing_compression_m(e, kin);
+    const double ramp = std::clamp(delta / kBearingDampingRamp_m, 0.0, 1.0);
+    const double N = std::max(0.0, e.stiffness_N_per_m.z() * delta - e.damping_Ns_per_m.z() * ramp * kin.rdot_F.z());
     const contact::BristleResult fr = contact::bristle_friction(
         e.bearing_friction, N, Vec2(kin.rdot_F.x(), kin.rdot_F.y()), Vec2(y[e.z_offset], y[e.z_offset + 1]));
     const Vec3 f_F(-fr.force.x(), -fr.force.y(), -N);  // fr.force acts on b; f_F pulls b towards a

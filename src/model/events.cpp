@@ -27,9 +27,9 @@ static double strength_margin(const SpringDamper& e, const Workspace& ws) {
   return strength_margin(e, spring_damper_force_F(e, spring_damper_kinematics(e, ws)));
 }
 
-// Compression a broken spring's bearing would carry (before the max with 0) [N].
+// Elastic compression of a broken spring's bearing [m].
 static double bearing_compression(const SpringDamper& e, const Workspace& ws) {
-  return -spring_damper_force_F(e, spring_damper_kinematics(e, ws)).z();
+  return bearing_compression_m(e, spring_damper_kinematics(e, ws));
 }
 
 static bool has_bearing(const SpringDamper& e) { return e.breakable() && e.broken == SpringDamper::Broken::Bearing; }

@@ -152,6 +152,8 @@ void compile(Model& m) {
   for (const SpringDamper& e : m.spring_dampers) {
     if (!(e.strength_N.minCoeff() >= 0))
       throw std::invalid_argument("compile: spring-damper '" + e.name + "' strength must be >= 0 (0 = none)");
+    if (e.breakable() && e.broken == SpringDamper::Broken::Bearing && !(e.stiffness_N_per_m.z() > 0))
+      throw std::invalid_argument("compile: spring-damper '" + e.name + "' bears on its pad once broken: its z stiffness must be > 0");
     m.sd_root_offset.push_back(e.breakable() ? m.n_roots : -1);
     if (e.breakable()) m.n_roots += e.broken == SpringDamper::Broken::Bearing ? 2 : 1;
   }

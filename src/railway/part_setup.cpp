@@ -141,6 +141,9 @@ std::shared_ptr<const PartSetup> build_part_setup(const ViaductParameters& v, co
       d.gear_case_half_m, v.sample_spacing_m));
   ps->bogie_frame = std::make_shared<const contact::VehiclePart>(
       contact::box_part("bogie_frame", "steel", Vec3::Zero(), d.bogie_frame_half_m, 2 * v.sample_spacing_m));
+  ps->rail_piece = std::make_shared<const contact::VehiclePart>(contact::box_part(
+      "rail_piece", "steel", Vec3(0, 0, -0.5 * t.rail_height_m),
+      Vec3(0.5 * t.rail_piece_length_m, 0.5 * t.rail_foot_width_m, 0.5 * t.rail_height_m), v.sample_spacing_m));
   const double zc = 0.5 * (d.carbody_floor_height_m + d.carbody_roof_height_m) - vehicle.geometry.carbody_cg_height_m;
   ps->carbody = std::make_shared<const contact::VehiclePart>(contact::box_part(
       "carbody", "steel", Vec3(0, 0, zc),
@@ -239,6 +242,12 @@ void attach_part_contacts(model::Model& m, const CarLayout& car, const PartSetup
       for (const std::string& b : bed) add(it.name, it.frame, it.part, prefix + b, section, structure(b));
     }
   }
+  // Rail pieces on fasteners that can break: against the slab (their pads are the bearings).
+  if (t.fastener_strength_N.maxCoeff() > 0)
+    for (int k = 0; k < 4; ++k)
+      for (int s = 0; s < 2; ++s)
+        add(rail_name(k, s), {car.rails[k][s], Mat3::Identity(), Vec3::Zero()}, ps.rail_piece, prefix + "slab", section,
+            structure("slab"));
   for (int b = 0; b < 2; ++b) {
     const std::string name = prefix + "bogie" + std::to_string(b + 1) + ".frame";
     const model::BodyFrame bf{car.bogies[b], Mat3::Identity(), Vec3::Zero()};

@@ -85,6 +85,10 @@ struct SpringDamperKinematics {
 SpringDamperKinematics spring_damper_kinematics(const SpringDamper& e, const Workspace& ws);
 /// The intact spring's force f_F = preload + K stroke + C rate [N] (+ = pulling the points together).
 Vec3 spring_damper_force_F(const SpringDamper& e, const SpringDamperKinematics& k);
+/// Elastic compression of a broken spring's bearing, -(preload + K stroke)_z / K_z [m]: > 0 on its pad.
+double bearing_compression_m(const SpringDamper& e, const SpringDamperKinematics& k);
+/// Depth over which a bearing's damping ramps in from 0 [m] (as PartLaw::damping_ramp_m).
+inline constexpr double kBearingDampingRamp_m = 1e-4;
 
 /// Adds the wheel contact forces selected by `part` to force_W/torque_B and writes the bristle
 /// rates of those contacts into zdot (the z block of dy/dt).

@@ -110,7 +110,7 @@ struct SpringDamper {
   // good at the event where a component reaches its limit (Modes::sd_broken, docs/countermeasures.md).
   Vec3 strength_N = Vec3::Zero();
   // What is left of a broken spring: nothing, or a bearing (a clip gone, its pad still there): the
-  // same K and C along F's z in compression only, and bristle friction in F's x-y plane with that
+  // same K and C along F's z in compression only (C ramping in over 0.1 mm), and bristle friction in F's x-y plane with that
   // compression as the normal force (two internal states z, relative slip of b on a).
   enum class Broken { Nothing, Bearing };
   Broken broken = Broken::Nothing;

@@ -93,6 +93,9 @@ struct PartSetup {
   std::shared_ptr<const contact::TrackPart> rail[2];                 // per side, rail target frame
   std::shared_ptr<const contact::VehiclePart> wheel[2];              // per side, wheel frame
   std::shared_ptr<const contact::VehiclePart> axle_box[2], gear_case, bogie_frame, carbody;
+  /// A rail piece as a box (foot width x rail height, rail body frame): on fasteners that can
+  /// break it rests on the slab once it has tipped or dropped off its pads.
+  std::shared_ptr<const contact::VehiclePart> rail_piece;
   contact::PartLaw steel_steel, steel_concrete;
   UserParts user;  ///< the case file's parts (its track parts are also in `structure`)
   /// The law of a material pair, or nullptr if the table has none.
