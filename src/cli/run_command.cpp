@@ -187,6 +187,7 @@ void run_case(const RunArgs& a) {
   writer->flush();
   auto summary = io::run_summary(c, r, solve::scheme_name(c.solver.scheme), c.start_from_equilibrium && !resuming ? &eq : nullptr);
   if (!c.model.part_contacts.empty()) summary["part_contacts"] = writer->part_contact_summary();
+  if (!c.model.deck_sdofs.empty()) summary["viaduct_response"] = writer->deck_summary();
   if (resuming) summary["resumed_from_s"] = cp.point.t_s;
   if (!resuming && c.model.body_index("car1.section") >= 0) summary["post_derailment"] = post.summary(r);
   summary["provenance"] = provenance;

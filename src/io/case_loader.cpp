@@ -10,6 +10,7 @@
 #include "quakerail/railway/part_setup.hpp"
 #include "quakerail/railway/input.hpp"
 #include "quakerail/railway/train.hpp"
+#include "quakerail/railway/viaduct_response.hpp"
 
 #include "quakerail/io/case_file.hpp"
 #include "output_options.hpp"
@@ -315,6 +316,8 @@ bool build_railway(const View& root, const std::string& case_dir, Case& c, Check
     const std::string prefix = "car" + std::to_string(i + 1) + ".";
     try {
       cars.push_back(railway::add_car(m, vehicle, track, prefix, -i * ip.car_spacing_m, excited[i] ? motion : -1));
+      if (root.has("viaduct_response"))
+        railway::make_section_respond(m, cars.back().section, railway::read_viaduct_response(root.map("viaduct_response")));
     } catch (const std::invalid_argument& e) {
       chk.add(root.issue("vehicle", e.what()));
       return true;
@@ -357,7 +360,7 @@ Case build_case(const Document& doc) {
   read_bodies(root, c.model, chk);
   read_elements(root, c.model, chk);
   int dynamic = 0;
-  for (const auto& b : c.model.bodies) dynamic += b.kind != model::BodyKind::Prescribed;
+  for (const auto& b : c.model.bodies) dynamic += b.kind == model::BodyKind::Free6 || b.kind == model::BodyKind::Wheelset5;
   if (dynamic == 0 && chk.issues.empty()) chk.add(root.issue("bodies", "at least one body must be free or a wheelset"));
   // Outputs: channel groups and the sites of the derived channels.
   read_outputs(doc, root, c, chk.issues);

@@ -255,6 +255,7 @@ const Schema kCaseSchema{
         map("vehicle", &railway::vehicle_case_schema()).doc("railway level: the car, from a vehicle file and/or keys (docs/vehicle_model.md)"),
         map("track", &railway::track_schema()).doc("railway level: rails, fasteners, slab"),
         map("excitation", &railway::excitation_schema()).doc("railway level: motion of the excited track sections"),
+        map("viaduct_response", &railway::viaduct_response_schema()).doc("railway level: each section a deck on an equivalent SDOF structure driven by the excitation (docs/viaduct_response.md)"),
         map("contact", &kContactSchema).doc("railway level: wheel/rail and wheel/slab contact"),
         map("derailment", &kDerailmentSchema).doc("railway level: derailment criteria"),
         map("viaduct", &kViaductSchema).doc("railway level: viaduct cross-section and part contact after derailment"),

@@ -22,7 +22,7 @@ constexpr double kLiftRayBackoff_m = 0.02;
 const char* const kGroupNames[kChannelGroupCount] = {"bodies", "section", "floor", "elements", "couplers", "wheels", "safety"};
 const char* const kGroupDocs[kChannelGroupCount] = {
     "pose of every free body and wheelset (generalized coordinates)",
-    "displacement, velocity and acceleration of every moving prescribed body (track sections), world axes",
+    "displacement, velocity and acceleration of every moving prescribed body (track sections), world axes; for a responding deck also the SDOF's relative displacement, velocity, acceleration, the ground acceleration, the restoring force and u/u_y",
     "carbody floor above each bogie centre: lateral and vertical displacement, velocity, acceleration, track axes",
     "force and stroke of every spring-damper, stopper and windowed damper",
     "coupler buffer forces, bar force and buffer strokes",
@@ -155,7 +155,7 @@ std::vector<Channel> all_channels(const model::Model& m, const ChannelSites& sit
     const auto& b = m.bodies[i];
     if (b.kind == model::BodyKind::Prescribed) continue;
     for (int k = 0; k < b.ndof; ++k) {
-      const std::string q = b.ndof == 6 ? free_q[k] : ws_q[k];
+      const std::string q = b.ndof == 6 ? free_q[k] : b.ndof == 5 ? ws_q[k] : "u_y_m";
       add(b.name + "." + q, q.back() == 'm' ? "m" : "rad", G::Bodies, S::BodyQ, static_cast<int>(i), k);
     }
   }
@@ -167,6 +167,20 @@ std::vector<Channel> all_channels(const model::Model& m, const ChannelSites& sit
     for (int k = 0; k < 3; ++k) add(b.name + ".d" + axes[k] + "_m", "m", G::Section, S::PrescribedDisp, bi, k);
     for (int k = 0; k < 3; ++k) add(b.name + ".v" + axes[k] + "_mps", "m/s", G::Section, S::PrescribedVel, bi, k);
     for (int k = 0; k < 3; ++k) add(b.name + ".a" + axes[k] + "_mps2", "m/s^2", G::Section, S::PrescribedAcc, bi, k);
+  }
+  // responding decks: absolute motion as for a prescribed section, then the SDOF's own channels
+  for (size_t i = 0; i < m.deck_sdofs.size(); ++i) {
+    const int bi = m.deck_sdofs[i].body, di = static_cast<int>(i);
+    const std::string& n = m.bodies[bi].name;
+    for (int k = 0; k < 3; ++k) add(n + ".d" + axes[k] + "_m", "m", G::Section, S::PrescribedDisp, bi, k);
+    for (int k = 0; k < 3; ++k) add(n + ".v" + axes[k] + "_mps", "m/s", G::Section, S::PrescribedVel, bi, k);
+    add(n + ".ay_mps2", "m/s^2", G::Section, S::DeckAcc, di, 0);
+    add(n + ".ground_ay_mps2", "m/s^2", G::Section, S::GroundAcc, di, 0);
+    add(n + ".u_y_m", "m", G::Section, S::DeckU, di, 0);
+    add(n + ".du_y_mps", "m/s", G::Section, S::DeckDu, di, 0);
+    add(n + ".ddu_y_mps2", "m/s^2", G::Section, S::DeckDdu, di, 0);
+    add(n + ".restoring_force_y_N", "N", G::Section, S::DeckForce, di, 0);
+    add(n + ".ductility_y", "1", G::Section, S::DeckDuctility, di, 0);
   }
   // floor
   for (size_t i = 0; i < sites.floor_points.size(); ++i) {
@@ -307,6 +321,24 @@ double ChannelEvaluator::value(const Channel& c, double t, const double* y, cons
     case S::WheelLift: return wheel_lift(m, ws, sites_.wheels[c.index]);
     case S::WheelRailDy: return model::wheel_rail_displacement(m.derailment_monitors[c.index], ws).x();
     case S::WheelRailDz: return model::wheel_rail_displacement(m.derailment_monitors[c.index], ws).y();
+    case S::DeckU:
+    case S::DeckDu:
+    case S::DeckDdu:
+    case S::DeckAcc:
+    case S::GroundAcc:
+    case S::DeckForce:
+    case S::DeckDuctility: {
+      const model::DeckResponse r = model::deck_response(m, modes, c.index, t, y, ydot_.data());
+      switch (c.source) {
+        case S::DeckU: return r.u_m;
+        case S::DeckDu: return r.du_mps;
+        case S::DeckDdu: return r.ddu_mps2;
+        case S::DeckAcc: return r.ground_acc_mps2 + r.ddu_mps2;
+        case S::GroundAcc: return r.ground_acc_mps2;
+        case S::DeckForce: return r.restoring_force_N;
+        default: return r.ductility;
+      }
+    }
   }
   return kNaN;
 }

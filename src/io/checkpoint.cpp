@@ -55,6 +55,11 @@ void write_checkpoint(const std::string& path, const Checkpoint& c) {
   j["y"] = p.y;
   j["modes"] = {{"ml_segment", p.modes.ml_segment}, {"wd_active", p.modes.wd_active}, {"cp_segment", p.modes.cp_segment},
                 {"root_mask_dir", p.modes.root_mask_dir}, {"motion_phase_t_s", p.modes.motion_phase_t_s}};
+  nlohmann::json hy = nlohmann::json::array();
+  for (const model::HystereticState& h : p.modes.hy_state)
+    hy.push_back({static_cast<int>(h.branch), h.offset_m, h.reload_origin_m, h.return_m, static_cast<int>(h.return_branch),
+                  h.peak_pos_m, h.peak_neg_m, h.return_sign});
+  j["modes"]["hy_state"] = hy;
   nlohmann::json ev = nlohmann::json::array();
   for (const auto& e : p.events)
     ev.push_back({{"t_s", e.t_s}, {"element", e.element}, {"what", e.what}, {"criterion", e.criterion},
@@ -66,7 +71,8 @@ void write_checkpoint(const std::string& path, const Checkpoint& c) {
   j["stats"] = stats_json(p.stats);
   const WriterState& w = c.writer;
   j["writer"] = {{"rows", w.rows}, {"csv_bytes", w.csv_bytes}, {"parts_bytes", w.parts_bytes},
-                 {"pc_first_s", w.pc_first_s}, {"pc_last_s", w.pc_last_s}, {"pc_peak_N", w.pc_peak_N}};
+                 {"pc_first_s", w.pc_first_s}, {"pc_last_s", w.pc_last_s}, {"pc_peak_N", w.pc_peak_N},
+                 {"deck_peaks", w.deck_peaks}};
   fs::create_directories(fs::path(path).parent_path());
   const std::string tmp = path + ".tmp";
   {
@@ -100,6 +106,10 @@ Checkpoint read_checkpoint(const std::string& path, const model::Model& m) {
     p.modes.cp_segment = mo.at("cp_segment").get<std::vector<int>>();
     p.modes.root_mask_dir = mo.at("root_mask_dir").get<std::vector<int>>();
     p.modes.motion_phase_t_s = mo.at("motion_phase_t_s");
+    if (mo.contains("hy_state"))
+      for (const auto& h : mo.at("hy_state"))
+        p.modes.hy_state.push_back({static_cast<model::HystereticBranch>(h.at(0).get<int>()), h.at(1), h.at(2), h.at(3),
+                                    static_cast<model::HystereticBranch>(h.at(4).get<int>()), h.at(7).get<int>(), h.at(5), h.at(6)});
     for (const auto& e : j.at("events"))
       p.events.push_back({e.at("t_s"), e.at("element"), e.at("what"), e.at("criterion"), e.at("left_structure")});
     for (const auto& d : j.at("derailments")) p.derailments.push_back({d.at("t_s"), d.at("wheel"), d.at("criterion")});
@@ -111,13 +121,14 @@ Checkpoint read_checkpoint(const std::string& path, const model::Model& m) {
     c.writer.pc_first_s = w.at("pc_first_s").get<std::vector<double>>();
     c.writer.pc_last_s = w.at("pc_last_s").get<std::vector<double>>();
     c.writer.pc_peak_N = w.at("pc_peak_N").get<std::vector<double>>();
+    c.writer.deck_peaks = w.value("deck_peaks", std::vector<double>{});
   } catch (const nlohmann::json::exception& e) {
     throw bad(std::string("not a quakerail checkpoint: ") + e.what());
   }
   const solve::ResumePoint& p = c.point;
   if (static_cast<int>(p.y.size()) != m.n_state() || p.modes.ml_segment.size() != m.multilinear_springs.size() ||
       p.modes.wd_active.size() != m.windowed_dampers.size() || p.modes.cp_segment.size() != 2 * m.couplers.size() ||
-      static_cast<int>(p.modes.root_mask_dir.size()) != m.n_roots)
+      static_cast<int>(p.modes.root_mask_dir.size()) != m.n_roots || p.modes.hy_state.size() != m.deck_sdofs.size())
     throw bad("the checkpoint belongs to another model (" + std::to_string(p.y.size()) + " states, the case has " +
               std::to_string(m.n_state()) + ")");
   return c;

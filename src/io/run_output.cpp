@@ -2,6 +2,7 @@
 #include "quakerail/io/run_output.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iterator>
@@ -10,6 +11,10 @@
 #include <fmt/format.h>
 
 namespace quakerail::io {
+
+namespace {
+constexpr size_t kDeckPeaks = 5;  // |u|, |du|, |a|, |R|, |u|/u_y
+}  // namespace
 
 TimeseriesWriter::TimeseriesWriter(const Case& c, const std::string& dir_path)
     : model_(c.model),
@@ -24,6 +29,7 @@ TimeseriesWriter::TimeseriesWriter(const Case& c, const std::string& dir_path)
     out_ << '\n';
   }
   if (c.outputs.hdf5) h5_ = std::make_unique<Hdf5Series>(dir_path + "/timeseries.h5", eval_.channels(), c.name);
+  deck_peaks_.assign(kDeckPeaks * m.deck_sdofs.size(), 0.0);
   if (!m.part_contacts.empty()) {
     const std::string dir = dir_path + "/";
     parts_out_.open(dir + "part_contacts.csv");
@@ -33,6 +39,20 @@ TimeseriesWriter::TimeseriesWriter(const Case& c, const std::string& dir_path)
     pc_last_s_.assign(m.part_contacts.size(), -1.0);
     pc_peak_N_.assign(m.part_contacts.size(), 0.0);
   }
+}
+
+nlohmann::json TimeseriesWriter::deck_summary() const {
+  nlohmann::json out = nlohmann::json::array();
+  for (size_t k = 0; k < model_.deck_sdofs.size(); ++k) {
+    const model::DeckSdof& d = model_.deck_sdofs[k];
+    const double* p = deck_peaks_.data() + kDeckPeaks * k;
+    static const char* kLaw[] = {"linear", "bilinear", "clough"};
+    out.push_back({{"deck", d.name}, {"law", kLaw[static_cast<int>(d.law.kind)]},
+                   {"stiffness_N_per_m", d.law.stiffness_N_per_m}, {"yield_displacement_m", d.law.yield_displacement_m()},
+                   {"max_abs_u_m", p[0]}, {"max_abs_du_mps", p[1]}, {"max_abs_acceleration_mps2", p[2]},
+                   {"max_abs_restoring_force_N", p[3]}, {"ductility_demand", p[4]}, {"interaction", d.interaction}});
+  }
+  return out;
 }
 
 nlohmann::json TimeseriesWriter::part_contact_summary() const {
@@ -64,6 +84,11 @@ void TimeseriesWriter::sample(double t, const double* y, const model::Modes& mod
     out_ << line_;
   }
   if (h5_) h5_->append(t, eval_.values());
+  for (size_t k = 0; k < model_.deck_sdofs.size(); ++k) {
+    const model::DeckResponse r = model::deck_response(model_, modes, static_cast<int>(k), t, y, eval_.rates().data());
+    const double v[kDeckPeaks] = {r.u_m, r.du_mps, r.ground_acc_mps2 + r.ddu_mps2, r.restoring_force_N, r.ductility};
+    for (size_t i = 0; i < kDeckPeaks; ++i) deck_peaks_[kDeckPeaks * k + i] = std::max(deck_peaks_[kDeckPeaks * k + i], std::abs(v[i]));
+  }
   for (size_t k = 0; k < eval_.workspace().pc_result.size(); ++k) {
     const contact::PartPairResult& r = eval_.workspace().pc_result[k];
     if (r.points_in_contact == 0) continue;
@@ -87,6 +112,8 @@ TimeseriesWriter::TimeseriesWriter(const Case& c, const std::string& dir_path, c
       rows_(resume.rows) {
   if (c.outputs.hdf5 || !c.outputs.csv)
     throw std::runtime_error("resuming a run needs outputs.format: csv (HDF5 outputs are not resumed)");
+  deck_peaks_ = resume.deck_peaks;
+  if (deck_peaks_.size() != kDeckPeaks * c.model.deck_sdofs.size()) deck_peaks_.assign(kDeckPeaks * c.model.deck_sdofs.size(), 0.0);
   const std::string csv = dir_path + "/timeseries.csv", parts = dir_path + "/part_contacts.csv";
   std::filesystem::resize_file(csv, resume.csv_bytes);
   out_.open(csv, std::ios::app);
@@ -116,6 +143,7 @@ WriterState TimeseriesWriter::state() {
   s.pc_first_s = pc_first_s_;
   s.pc_last_s = pc_last_s_;
   s.pc_peak_N = pc_peak_N_;
+  s.deck_peaks = deck_peaks_;
   return s;
 }
 

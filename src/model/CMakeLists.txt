@@ -5,6 +5,7 @@ add_library(quakerail_model STATIC
   elements.cpp
   equations_of_motion.cpp
   events.cpp
+  hysteresis.cpp
   couplers.cpp
   wheel_contacts.cpp
   part_contacts.cpp)

@@ -96,12 +96,34 @@ static void wheelset_equations(const Body& b, const Workspace& ws, size_t i, boo
   vdot[4] = udot[1];
 }
 
+// Deck SDOF (model.hpp, DeckSdof), relative coordinate u along world Y:
+//   m du^2/dt^2 = F_vehicle - R(u) - c du/dt + m (g_y - a_g,y).
+// The structure's own terms follow its `implicit` flag, the ground and gravity loads the gravity
+// split, the vehicle's forces on the deck the part that computed them.
+static void deck_equations(const Model& m, const DeckSdof& d, const Modes& modes, double t, const Workspace& ws,
+                           bool kinematics, bool gravity, bool structure, const double* y, double* ydot) {
+  const Body& b = m.bodies[d.body];
+  const double u = y[b.q_offset], du = y[b.v_offset];
+  ydot[b.q_offset] = kinematics ? du : 0.0;
+  double f = d.interaction ? ws.force_W[d.body].y() : 0.0;
+  if (structure) f -= restoring_force(d.law, modes.hy_state[&d - m.deck_sdofs.data()], u).force_N + d.damping_Ns_per_m * du;
+  if (gravity) {
+    const double a_g = b.motion >= 0 ? evaluate_motion(m.motions[b.motion], t, modes.motion_phase_t_s).a.y() : 0.0;
+    f += b.mass_kg * (m.gravity_W.y() - a_g);
+  }
+  ydot[b.v_offset] = f / b.mass_kg;
+}
+
 void kinematic_rates(const Model& m, const double* y, double* qdot) {
   for (const Body& b : m.bodies) {
     if (b.q_offset < 0) continue;
     const double* q = y + b.q_offset;
     const double* v = y + b.v_offset;
     double* qd = qdot + b.q_offset;
+    if (b.kind == BodyKind::Deck) {
+      qd[0] = v[0];
+      continue;
+    }
     for (int k = 0; k < 3; ++k) qd[k] = v[k];
     if (b.kind == BodyKind::Free6) {
       const Vec3 rates = cardan_rates(q[3], q[4], Vec3(v[3], v[4], v[5]));
@@ -136,7 +158,7 @@ void rhs(const Model& m, const Modes& modes, Part part, double t, const double* 
 
   for (size_t i = 0; i < m.bodies.size(); ++i) {
     const Body& b = m.bodies[i];
-    if (b.q_offset < 0) continue;
+    if (b.q_offset < 0 || b.kind == BodyKind::Deck) continue;
     const double* q = y + b.q_offset;
     const double* v = y + b.v_offset;
     double* qdot = ydot + b.q_offset;
@@ -146,6 +168,24 @@ void rhs(const Model& m, const Modes& modes, Part part, double t, const double* 
     else
       wheelset_equations(b, ws, i, kin, grav, gyro, m.gravity_W, q, v, qdot, vdot);
   }
+  for (const DeckSdof& d : m.deck_sdofs) deck_equations(m, d, modes, t, ws, kin, grav, in_part(d.implicit), y, ydot);
+}
+
+}  // namespace quakerail::model
+
+namespace quakerail::model {
+
+DeckResponse deck_response(const Model& m, const Modes& modes, int k, double t, const double* y, const double* ydot) {
+  const DeckSdof& d = m.deck_sdofs[k];
+  const Body& b = m.bodies[d.body];
+  DeckResponse r;
+  r.u_m = y[b.q_offset];
+  r.du_mps = y[b.v_offset];
+  r.ddu_mps2 = ydot[b.v_offset];
+  r.ground_acc_mps2 = b.motion >= 0 ? evaluate_motion(m.motions[b.motion], t, modes.motion_phase_t_s).a.y() : 0.0;
+  r.restoring_force_N = restoring_force(d.law, modes.hy_state[k], r.u_m).force_N;
+  r.ductility = d.law.yield_force_N > 0 ? r.u_m / d.law.yield_displacement_m() : 0.0;
+  return r;
 }
 
 }  // namespace quakerail::model

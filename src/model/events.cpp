@@ -1,6 +1,7 @@
 // Event-driven elements: root functions at breakpoints and window edges, and the mode switches.
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <string>
 
 #include "piecewise_linear.hpp"
@@ -36,6 +37,7 @@ Modes modes_from_state(const Model& m, double t, const double* y, Workspace& ws)
       modes.cp_segment[2 * k] = j1;
       modes.cp_segment[2 * k + 1] = j2;
     }
+  for (const DeckSdof& d : m.deck_sdofs) modes.hy_state.push_back(initial_hysteretic_state(d.law, y[m.bodies[d.body].q_offset]));
   modes.root_mask_dir.assign(m.n_roots, 0);
   return modes;
 }
@@ -56,6 +58,21 @@ static double masked(Modes& modes, int r, double g) {
 // b - delta, so a root function is never exactly zero at a restart (e.g. a buffer at rest on the
 // kink of its law) and cannot fire twice for one crossing.
 constexpr double kSwitchHysteresis_m = 1e-9;
+// The same for a velocity reversal of a deck SDOF [m/s].
+constexpr double kReversalHysteresis_mps = 1e-9;
+
+// Roots of deck SDOF k: its branch's upper end (rising), lower end (falling) and the loading
+// velocity reversing; a branch without that end reports a constant. Never masked: every event
+// of the deck changes the branch, and the new ends lie at least the hysteresis away.
+static void deck_roots(const Model& m, const Modes& modes, size_t k, const double* y, double* g) {
+  const DeckSdof& d = m.deck_sdofs[k];
+  const Body& b = m.bodies[d.body];
+  const double u = y[b.q_offset], du = y[b.v_offset];
+  const BranchEnds e = branch_ends(d.law, modes.hy_state[k]);
+  g[0] = std::isfinite(e.upper_m) ? u - e.upper_m - kSwitchHysteresis_m : -1.0;
+  g[1] = std::isfinite(e.lower_m) ? u - e.lower_m + kSwitchHysteresis_m : 1.0;
+  g[2] = e.reversal ? e.loading_sign * du + kReversalHysteresis_mps : 1.0;
+}
 
 // Root function of a threshold b for a state currently above it (fires when s < b - delta) or
 // below it (fires when s > b + delta).
@@ -117,6 +134,11 @@ bool root_functions(const Model& m, Modes& modes, double t, const double* y, dou
     g[r0 + 2] = masked(modes, r0 + 2, r.y() + d.drop_limit_m);
     finite = finite && std::isfinite(g[r0]) && std::isfinite(g[r0 + 1]) && std::isfinite(g[r0 + 2]);
   }
+  for (size_t k = 0; k < m.deck_sdofs.size(); ++k) {
+    double* gk = g + m.hy_root_offset + 3 * static_cast<int>(k);
+    deck_roots(m, modes, k, y, gk);
+    finite = finite && std::isfinite(gk[0]) && std::isfinite(gk[1]) && std::isfinite(gk[2]);
+  }
   int r = m.se_root_offset;
   for (const StructureEnvelope& e : m.structure_envelopes)
     for (int b : e.bodies) {
@@ -171,10 +193,28 @@ std::vector<EventRecord> settle_coupler_modes(const Model& m, Modes& modes, doub
   return switched;
 }
 
-EventRecord apply_root(const Model& m, Modes& modes, int root, int direction, double t) {
+EventRecord apply_root(const Model& m, Modes& modes, int root, int direction, double t, const double* y) {
   EventRecord ev;
   ev.t_s = t;
   modes.root_mask_dir[root] = direction;
+  // Deck SDOFs: the law's next branch from the displacement at the event.
+  if (root >= m.hy_root_offset && root < m.hy_root_offset + 3 * static_cast<int>(m.deck_sdofs.size())) {
+    const int k = (root - m.hy_root_offset) / 3, which = (root - m.hy_root_offset) % 3;
+    const DeckSdof& d = m.deck_sdofs[k];
+    for (int i = 0; i < 3; ++i) modes.root_mask_dir[m.hy_root_offset + 3 * k + i] = 0;
+    if (!y) throw std::invalid_argument("apply_root: a deck SDOF event needs the state");
+    const double u = y[m.bodies[d.body].q_offset];
+    HystereticState& s = modes.hy_state[k];
+    const HystereticBranch before = s.branch;
+    static const HystereticEvent kEvent[3] = {HystereticEvent::Upper, HystereticEvent::Lower, HystereticEvent::Reversal};
+    // Each root ends the branch one way only: the upper end rising, the others falling.
+    if (direction == (which == 0 ? 1 : -1)) s = next_hysteretic_state(d.law, s, kEvent[which], u);
+    ev.element = d.name;
+    ev.what = std::string(which == 2 ? "velocity reverses" : which == 0 ? "displacement rises to the branch end"
+                                                                         : "displacement falls to the branch end") +
+              " at u = " + std::to_string(u) + " m: " + branch_name(before) + " -> " + branch_name(s.branch);
+    return ev;
+  }
   // Multilinear spring: crossing point i upwards enters segment i, downwards segment i-1.
   for (size_t k = 0; k < m.multilinear_springs.size(); ++k) {
     const MultilinearSpring& e = m.multilinear_springs[k];

@@ -20,6 +20,16 @@ void compute_kinematics(const Model& m, const Modes& modes, double t, const doub
         ws.w_B[i].setZero();
         break;
       }
+      case BodyKind::Deck: {
+        // Ground motion plus the SDOF's lateral displacement relative to it; no rotation.
+        const MotionValue mv =
+            b.motion >= 0 ? evaluate_motion(m.motions[b.motion], t, modes.motion_phase_t_s) : MotionValue{};
+        ws.R_WB[i] = rotation_from_cardan(b.angles0.x(), b.angles0.y(), b.angles0.z());
+        ws.p_W[i] = b.position0_W + mv.d + Vec3(0, y[b.q_offset], 0);
+        ws.v_W[i] = mv.v + Vec3(0, y[b.v_offset], 0);
+        ws.w_B[i].setZero();
+        break;
+      }
       case BodyKind::Free6: {
         const double* q = y + b.q_offset;
         const double* v = y + b.v_offset;

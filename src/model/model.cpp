@@ -20,6 +20,7 @@ static int dof_of(BodyKind kind) {
     case BodyKind::Free6: return 6;
     case BodyKind::Wheelset5: return 5;
     case BodyKind::Prescribed: return 0;
+    case BodyKind::Deck: return 1;
   }
   return 0;
 }
@@ -207,6 +208,25 @@ void compile(Model& m) {
     }
   }
 
+  // Deck SDOFs: one per Deck body, three roots each (branch ends and velocity reversal).
+  m.hy_root_offset = m.n_roots;
+  for (const DeckSdof& d : m.deck_sdofs) {
+    check_body_index(m, d.body, d.name);
+    if (m.bodies[d.body].kind != BodyKind::Deck)
+      throw std::invalid_argument("compile: deck SDOF '" + d.name + "' needs a Deck body");
+    const HystereticLaw& l = d.law;
+    const bool nonlinear = l.kind != HystereticKind::Linear;
+    if (!(l.stiffness_N_per_m > 0) || !(d.damping_Ns_per_m >= 0) ||
+        (nonlinear && !(l.yield_force_N > 0 && l.post_yield_ratio >= 0 && l.post_yield_ratio < 1)))
+      throw std::invalid_argument("compile: deck SDOF '" + d.name +
+                                  "' needs k > 0, c >= 0 and (nonlinear laws) F_y > 0, 0 <= alpha < 1");
+    m.n_roots += 3;
+  }
+  for (size_t i = 0; i < m.bodies.size(); ++i)
+    if (m.bodies[i].kind == BodyKind::Deck &&
+        std::none_of(m.deck_sdofs.begin(), m.deck_sdofs.end(), [&](const DeckSdof& d) { return d.body == static_cast<int>(i); }))
+      throw std::invalid_argument("compile: Deck body '" + m.bodies[i].name + "' has no DeckSdof");
+
   // Times where a prescribed motion has a kink or jump (restart the integrator there).
   m.breakpoints_s.clear();
   for (const Motion& mo : m.motions) {
@@ -230,9 +250,10 @@ void compile(Model& m) {
 std::string state_name(const Model& m, int i) {
   static const char* free_q[] = {"x_m", "y_m", "z_m", "roll_rad", "pitch_rad", "yaw_rad"};
   static const char* wheelset_q[] = {"x_m", "y_m", "z_m", "roll_rad", "yaw_rad"};
+  static const char* deck_q[] = {"u_y_m"};
   for (const Body& b : m.bodies) {
     if (b.q_offset < 0) continue;
-    const char* const* q = b.ndof == 6 ? free_q : wheelset_q;
+    const char* const* q = b.ndof == 6 ? free_q : b.ndof == 5 ? wheelset_q : deck_q;
     if (i >= b.q_offset && i < b.q_offset + b.ndof) return b.name + "." + q[i - b.q_offset];
     if (i >= b.v_offset && i < b.v_offset + b.ndof) return b.name + ".rate(" + q[i - b.v_offset] + ")";
   }
@@ -261,6 +282,10 @@ std::vector<double> reference_state(const Model& m) {
     if (b.q_offset < 0) continue;
     double* q = y.data() + b.q_offset;
     double* v = y.data() + b.v_offset;
+    if (b.kind == BodyKind::Deck) {
+      v[0] = b.velocity0_W.y();  // relative to the ground, which starts at rest
+      continue;
+    }
     for (int k = 0; k < 3; ++k) {
       q[k] = b.position0_W[k];
       v[k] = b.velocity0_W[k];

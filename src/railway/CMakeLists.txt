@@ -6,7 +6,8 @@ add_library(quakerail_railway STATIC
   input_reader.cpp
   contact_setup.cpp
   part_setup.cpp
-  train_builder.cpp)
+  train_builder.cpp
+  viaduct_response.cpp)
 add_library(quakerail::railway ALIAS quakerail_railway)
 target_link_libraries(quakerail_railway
   PUBLIC quakerail_model quakerail_excitation quakerail_schema

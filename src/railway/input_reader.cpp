@@ -194,4 +194,19 @@ model::Motion read_excitation(const io::View& v, const std::string& case_dir) {
   return motion;
 }
 
+ViaductResponseParameters read_viaduct_response(const io::View& v) {
+  ViaductResponseParameters p;
+  const io::View l = v.map("lateral");
+  p.period_s = l.number("period_s");
+  p.damping_ratio = l.number("damping_ratio");
+  p.mass_kg = l.number("mass_kg");
+  const std::string law = l.string("law");
+  p.law = law == "bilinear" ? ViaductResponseParameters::Law::Bilinear
+          : law == "clough" ? ViaductResponseParameters::Law::Clough : ViaductResponseParameters::Law::Linear;
+  p.yield_seismic_coefficient = l.number("yield_seismic_coefficient");
+  p.post_yield_stiffness_ratio = l.number("post_yield_stiffness_ratio");
+  p.interaction = v.boolean("interaction");
+  return p;
+}
+
 }  // namespace quakerail::railway

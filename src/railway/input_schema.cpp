@@ -9,6 +9,7 @@ namespace quakerail::railway {
 
 namespace {
 
+using io::boolean;
 using io::enumeration;
 using io::map;
 using io::map_list;
@@ -218,6 +219,28 @@ RailwaySchemas::RailwaySchemas() {
       map("sine", &sine).doc("N-cycle displacement sine (absent: none)"),
       map_list("records", &record).doc("recorded ground motions"),
   }};
+
+  // Responding viaduct.
+  const ViaductResponseParameters vr;
+  viaduct_lateral = {"viaduct_response lateral", "Equivalent single-degree-of-freedom structure in the lateral (Y) direction: k = m (2 pi / T)^2, c = 2 zeta sqrt(k m), yield force F_y = k_h m g; backbone k u up to u_y = F_y / k, then slope alpha k (docs/viaduct_response.md).", {
+      number("period_s", "s").min_exclusive(0).max(10).def(num(vr.period_s))
+          .doc("equivalent natural period T [assumed: RC rigid-frame viaducts 0.3-1.0 s]"),
+      number("damping_ratio").min(0).max_exclusive(1).def(num(vr.damping_ratio))
+          .doc("equivalent viscous damping ratio zeta [assumed: reinforced concrete 5 %]"),
+      number("mass_kg", "kg").min_exclusive(0).def(num(vr.mass_kg))
+          .doc("equivalent mass of the structure under one car section [assumed: ~20 t/m of double-track viaduct x 25 m]"),
+      enumeration("law", {"linear", "bilinear", "clough"}).def("linear")
+          .doc("restoring force: linear; bilinear (kinematic hardening); clough (peak-oriented, degrading reloading stiffness; Clough & Johnston 1966)"),
+      number("yield_seismic_coefficient").min_exclusive(0).max(5).def(num(vr.yield_seismic_coefficient))
+          .doc("yield seismic coefficient k_h = F_y / (m g) (bilinear, clough) [assumed: 0.4-0.6]"),
+      number("post_yield_stiffness_ratio").min(0).max_exclusive(1).def(num(vr.post_yield_stiffness_ratio))
+          .doc("post-yield stiffness / initial stiffness alpha (bilinear, clough) [assumed]"),
+  }};
+  viaduct_response = {"viaduct_response", "A responding viaduct: each car section becomes a deck on an equivalent SDOF structure, driven at its base by the section's excitation (the ground motion); absent: the section moves as the excitation prescribes. Only the lateral direction is modelled; the deck is rigid vertically, longitudinally and in rotation.", {
+      map("lateral", &viaduct_lateral).doc("the lateral SDOF"),
+      boolean("interaction").def(vr.interaction ? "true" : "false")
+          .doc("vehicle-structure interaction: the vehicle's forces on the deck (fasteners, contacts) act on the SDOF; false: the deck moves as the SDOF alone"),
+  }};
 }
 
 const RailwaySchemas& railway_schemas() {
@@ -229,6 +252,7 @@ const io::Schema& vehicle_schema() { return railway_schemas().vehicle; }
 const io::Schema& vehicle_case_schema() { return railway_schemas().vehicle_case; }
 const io::Schema& track_schema() { return railway_schemas().track; }
 const io::Schema& excitation_schema() { return railway_schemas().excitation; }
+const io::Schema& viaduct_response_schema() { return railway_schemas().viaduct_response; }
 
 std::string railway_reference_markdown(int heading_level) {
   return io::schema_markdown(vehicle_case_schema(), heading_level) + "\n" +

@@ -13,6 +13,7 @@ struct RailwaySchemas {
   io::Schema carbody, bogie, wheelset, primary, secondary, stoppers, geometry, vehicle, vehicle_case;
   io::Schema track;
   io::Schema sine, record, excitation;
+  io::Schema viaduct_lateral, viaduct_response;
 };
 
 const RailwaySchemas& railway_schemas();

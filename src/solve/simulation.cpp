@@ -108,7 +108,7 @@ RunResult simulate(const model::Model& model, const SolverOptions& solver, const
       if (adv.status == Advance::Status::Root) {
         for (int r = 0; r < static_cast<int>(adv.root_dirs.size()); ++r) {
           if (adv.root_dirs[r] == 0) continue;
-          model::EventRecord ev = model::apply_root(model, sys.modes(), r, adv.root_dirs[r], adv.event_t);
+          model::EventRecord ev = model::apply_root(model, sys.modes(), r, adv.root_dirs[r], adv.event_t, y.data());
           if (ev.left_structure) {
             res.left_structure = true;
             ev.what += ", at (" + position_text(model, ev.element, y) + ") m";

@@ -27,3 +27,7 @@ target_include_directories(test_part_contact_railway PRIVATE ${PROJECT_SOURCE_DI
 # derailing input no device lets the car go farther than none.
 quakerail_add_test(test_countermeasures SOURCES test_countermeasures.cpp LIBS quakerail_io quakerail_railway quakerail_solve)
 target_include_directories(test_countermeasures PRIVATE ${PROJECT_SOURCE_DIR}/tests/solve)
+
+# The responding viaduct (issue 19): a stiff viaduct gives the prescribed run, the deck without
+# interaction is the SDOF alone, bad keys are reported with file:line.
+quakerail_add_test(test_viaduct_response SOURCES test_viaduct_response.cpp LIBS quakerail_io quakerail_railway quakerail_solve)

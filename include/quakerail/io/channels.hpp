@@ -64,7 +64,8 @@ struct Channel {
     SpringForce, SpringStroke, MlForce, MlStroke, WdForce, WdStroke, WdActive,
     CouplerForce1, CouplerForce2, CouplerBar, CouplerStroke,
     WheelRailNormal, WheelRailLateral, WheelFlange, WheelSlabNormal, WheelY, WheelQ,
-    WheelRailDy, WheelRailDz, WheelYQ, WheelDQQ, WheelLift
+    WheelRailDy, WheelRailDz, WheelYQ, WheelDQQ, WheelLift,
+    DeckU, DeckDu, DeckDdu, DeckAcc, GroundAcc, DeckForce, DeckDuctility
   };
   std::string name;   // column name, unit last: "carbody.y_m", "car1.wheelset1.left.Y_Q"
   std::string unit;   // "m", "m/s^2", "N", "1" (dimensionless), ...
@@ -91,6 +92,8 @@ class ChannelEvaluator {
   const std::vector<Channel>& channels() const { return channels_; }
   /// The workspace of the last evaluation (element and contact results at that time).
   const model::Workspace& workspace() const { return ws_; }
+  /// dy/dt of the last evaluation.
+  const std::vector<double>& rates() const { return ydot_; }
   /// A fresh workspace (no contact caches from earlier evaluations), as at construction.
   void reset() { ws_ = model::Workspace(model_); }
 

@@ -18,6 +18,7 @@ struct WriterState {
   std::uintmax_t csv_bytes = 0;        // length of timeseries.csv
   std::uintmax_t parts_bytes = 0;      // length of part_contacts.csv (0: none)
   std::vector<double> pc_first_s, pc_last_s, pc_peak_N;  // part-contact summary so far
+  std::vector<double> deck_peaks;      // responding decks: kDeckPeaks running maxima per deck
 };
 
 struct Checkpoint {

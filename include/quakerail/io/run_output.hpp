@@ -32,6 +32,9 @@ class TimeseriesWriter : public solve::Observer {
   /// Pairs that touched at a sample: first and last time, largest normal force, in order of first
   /// contact (summary.json "part_contacts").
   nlohmann::json part_contact_summary() const;
+  /// Responding decks: peaks over the samples of |u|, |du/dt|, |absolute acceleration|, |R| and the
+  /// ductility demand max |u| / u_y (summary.json "viaduct_response").
+  nlohmann::json deck_summary() const;
   void sample(double t, const double* y, const model::Modes& modes) override;
   void event(const model::EventRecord& ev) override { events_.push_back(ev); }
   /// At a checkpoint: flushes and starts the channel evaluation afresh (as a resumed run does).
@@ -53,6 +56,7 @@ class TimeseriesWriter : public solve::Observer {
   long rows_ = 0;
   std::ofstream parts_out_;
   std::vector<double> pc_first_s_, pc_last_s_, pc_peak_N_;
+  std::vector<double> deck_peaks_;  // kDeckPeaks per deck (run_output.cpp)
 };
 
 /// The solver statistics of a run as JSON (steps, failures, evaluations, Jacobians, roots...).

@@ -94,6 +94,16 @@ struct MotionValue {
 /// active pieces; the values are those of that piece's formula at t.
 MotionValue evaluate_motion(const Motion& motion, double t, double phase_t);
 
+/// Response of deck SDOF k at (t, y) with the rates ydot of the full RHS there.
+struct DeckResponse {
+  double u_m = 0, du_mps = 0, ddu_mps2 = 0;  // relative to the ground [m, m/s, m/s^2]
+  double ground_acc_mps2 = 0;                // a_g,y [m/s^2]
+  double restoring_force_N = 0;              // R(u) [N]
+  double ductility = 0;                      // u / u_y (signed) [-]
+};
+DeckResponse deck_response(const Model& model, const Modes& modes, int k, double t, const double* y,
+                           const double* ydot);
+
 /// The reference state: every body at its reference pose with its initial velocity.
 std::vector<double> reference_state(const Model& model);
 
@@ -120,8 +130,10 @@ struct EventRecord {
 Vec2 wheel_rail_displacement(const DerailmentMonitor& mon, const Workspace& ws);
 
 /// Flips the mode of the element owning root `root` after a crossing in `direction`; masks the
-/// root until its sign changes. Returns a description for the event log.
-EventRecord apply_root(const Model& model, Modes& modes, int root, int direction, double t);
+/// root until its sign changes. Returns a description for the event log. `y` is the state at the
+/// event (required for deck SDOF roots, whose next branch is anchored at the displacement there).
+EventRecord apply_root(const Model& model, Modes& modes, int root, int direction, double t,
+                       const double* y = nullptr);
 
 /// After events: a coupler's strokes depend on both buffers' segments, so when one buffer switches
 /// the other's stroke can jump past its own breakpoint with no root crossing to report it. Moves

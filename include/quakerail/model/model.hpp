@@ -7,6 +7,8 @@
 // Free body (6 DOF):   q = [x y z roll pitch yaw] [m, rad], v = [vx vy vz]_W [m/s] ++ w_B [rad/s]
 // Wheelset (5 DOF):    q = [x y z roll yaw],       v = [vx vy vz]_W ++ [roll_rate yaw_rate]
 // Prescribed body:     no states; pose and velocity are functions of time (ground, bridge).
+// Deck (1 DOF):        q = [u_y] lateral displacement relative to its ground motion [m], v = [du_y/dt];
+//                      pose = reference + ground motion (Body::motion) + u_y along world Y, no rotation.
 #pragma once
 
 #include <array>
@@ -19,10 +21,11 @@
 #include "quakerail/contact/part_contact.hpp"
 #include "quakerail/contact/wheel_contact.hpp"
 #include "quakerail/excitation/motion_table.hpp"
+#include "quakerail/model/hysteresis.hpp"
 
 namespace quakerail::model {
 
-enum class BodyKind { Free6, Wheelset5, Prescribed };
+enum class BodyKind { Free6, Wheelset5, Prescribed, Deck };
 
 /// One displacement component of a prescribed motion: an N-cycle sine along one world axis,
 /// d(t) = A sin(w tau), tau = t - t0 in [0, N/f], w = 2 pi f, started in one of three ways:
@@ -83,7 +86,7 @@ struct Body {
   // Offsets of this body's blocks in y (-1 for prescribed bodies).
   int q_offset = -1;
   int v_offset = -1;
-  int ndof = 0;                              // 6, 5 or 0
+  int ndof = 0;                              // 6, 5, 1 or 0
 };
 
 /// A point fixed on a body: body index and position in the body frame [m].
@@ -246,6 +249,21 @@ struct PartContact {
   int body_pair = -1;                        // filled by compile(): index into Model::part_body_pairs
 };
 
+/// Equivalent single-degree-of-freedom structure under a Deck body (docs/viaduct_response.md):
+///   m (a_g + du^2/dt^2) = -R(u) - c du/dt + m g_y + F_y,vehicle
+/// u = the deck's lateral displacement relative to the ground (the deck body's motion, a_g its
+/// acceleration), R the restoring force of `law` (events: Modes::hy_state), F_y,vehicle the Y
+/// resultant of every element and contact force on the deck (dropped when `interaction` is false,
+/// so the deck moves as the SDOF alone). The deck is rigid in the other directions.
+struct DeckSdof {
+  std::string name;                 // e.g. "car1.section.lateral"
+  int body = 0;                     // the Deck body (its mass is the SDOF mass)
+  HystereticLaw law;
+  double damping_Ns_per_m = 0;      // c [N s/m]
+  bool interaction = true;
+  bool implicit = true;             // R and c du/dt in the implicit part of an ImEx split
+};
+
 /// Which terms go to the implicit part of an ImEx integrator (the rest is explicit).
 struct ImexSplit {
   bool kinematics_implicit = true;  // dq/dt = map(q) v
@@ -264,6 +282,7 @@ struct Model {
   std::vector<StructureEnvelope> structure_envelopes;
   std::vector<WheelContact> wheel_contacts;
   std::vector<PartContact> part_contacts;
+  std::vector<DeckSdof> deck_sdofs;
   std::vector<std::array<int, 2>> part_body_pairs;  // filled by compile(): distinct (vehicle, track) bodies
   Vec3 gravity_W{0, 0, -9.80665};   // [m/s^2]
   ImexSplit split;
@@ -277,6 +296,7 @@ struct Model {
   std::vector<int> cp_root_offset;  // first root of each coupler (buffer 1, then buffer 2)
   int dm_root_offset = 0;           // first derailment root; 3 per monitor (dy-, dy+, dz)
   int se_root_offset = 0;           // first structure-envelope root; 3 per watched body
+  int hy_root_offset = 0;           // first deck-SDOF root; 3 per deck (upper end, lower end, reversal)
   std::vector<double> breakpoints_s;  // times where a prescribed motion is not smooth [s]
 
   int body_index(const std::string& name) const;  // -1 if absent
@@ -304,6 +324,7 @@ struct Modes {
   std::vector<int> ml_segment;       // active segment of each multilinear spring, 0..n_points-2
   std::vector<char> wd_active;       // windowed damper inside its window
   std::vector<int> cp_segment;       // active segment of each coupler buffer, 2 per coupler
+  std::vector<HystereticState> hy_state;  // branch and anchors of each deck SDOF's law
   std::vector<int> root_mask_dir;    // per root: 0 = armed, else direction of the last crossing
   // A time inside the current smooth interval of the prescribed motions [s]: it decides which
   // piece of a motion is active (an N-cycle sine on or off), so an integrator restarted at a

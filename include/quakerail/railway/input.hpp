@@ -33,6 +33,9 @@ const io::Schema& track_schema();
 /// Schema of the `excitation` map of one track section: an optional `sine` and a list `records`.
 const io::Schema& excitation_schema();
 
+/// Schema of the `viaduct_response` map (responding viaduct under each section).
+const io::Schema& viaduct_response_schema();
+
 /// Vehicle parameters from a validated `vehicle` view (absent keys keep the defaults). Throws
 /// InputError (file:line, key) for combinations the schema cannot check (e.g. the wheelbase not
 /// shorter than the bogie centre distance, a stopper table that is not increasing).
@@ -48,6 +51,9 @@ TrackParameters read_track(const io::View& track);
 /// model::TableMotion. Motion::name is the view's path ("excitation"). Throws InputError naming
 /// the case file line of the record for unreadable or malformed record files.
 model::Motion read_excitation(const io::View& excitation, const std::string& case_dir);
+
+/// Responding-viaduct parameters from a validated `viaduct_response` view.
+ViaductResponseParameters read_viaduct_response(const io::View& viaduct_response);
 
 /// The key reference of the three schemas in Markdown (headings at `heading_level`), as embedded
 /// in docs/vehicle_model.md.

@@ -237,4 +237,24 @@ struct TrackParameters {
   bool operator==(const TrackParameters&) const = default;
 };
 
+/// A responding viaduct under each car section (docs/viaduct_response.md): an equivalent SDOF in
+/// the lateral direction given by its equivalent natural period, damping ratio and mass, with a
+/// linear, bilinear or Clough (peak-oriented, degrading) restoring force. Derived values:
+/// k = m (2 pi / T)^2, c = 2 zeta sqrt(k m), F_y = k_h m g.
+struct ViaductResponseParameters {
+  enum class Law { Linear, Bilinear, Clough };
+  double period_s = 0.5;                   // assumed: RC rigid-frame viaduct, equivalent period 0.3-1.0 s
+  double damping_ratio = 0.05;             // assumed: reinforced concrete, 5 %
+  double mass_kg = 5.0e5;                  // assumed: ~20 t/m of double-track viaduct x 25 m per car section
+  Law law = Law::Linear;
+  double yield_seismic_coefficient = 0.5;  // assumed: k_h = F_y / (m g) of RC viaducts, 0.4-0.6
+  double post_yield_stiffness_ratio = 0.05;  // assumed [-]
+  bool interaction = true;                 // the vehicle's forces act on the deck
+
+  double stiffness_N_per_m() const;
+  double damping_Ns_per_m() const;
+  double yield_force_N(double g_mps2) const;
+  bool operator==(const ViaductResponseParameters&) const = default;
+};
+
 }  // namespace quakerail::railway
