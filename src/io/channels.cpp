@@ -174,7 +174,7 @@ std::vector<Channel> all_channels(const model::Model& m, const ChannelSites& sit
     const std::string& n = m.bodies[bi].name;
     for (int k = 0; k < 3; ++k) add(n + ".d" + axes[k] + "_m", "m", G::Section, S::PrescribedDisp, bi, k);
     for (int k = 0; k < 3; ++k) add(n + ".v" + axes[k] + "_mps", "m/s", G::Section, S::PrescribedVel, bi, k);
-    add(n + ".ay_mps2", "m/s^2", G::Section, S::DeckAcc, di, 0);
+    for (int k = 0; k < 3; ++k) add(n + ".a" + axes[k] + "_mps2", "m/s^2", G::Section, S::DeckAcc, di, k);
     add(n + ".ground_ay_mps2", "m/s^2", G::Section, S::GroundAcc, di, 0);
     add(n + ".u_y_m", "m", G::Section, S::DeckU, di, 0);
     add(n + ".du_y_mps", "m/s", G::Section, S::DeckDu, di, 0);
@@ -333,7 +333,12 @@ double ChannelEvaluator::value(const Channel& c, double t, const double* y, cons
         case S::DeckU: return r.u_m;
         case S::DeckDu: return r.du_mps;
         case S::DeckDdu: return r.ddu_mps2;
-        case S::DeckAcc: return r.ground_acc_mps2 + r.ddu_mps2;
+        case S::DeckAcc: {
+          // Absolute: the ground's acceleration, plus the SDOF's own along Y.
+          const model::Body& b = m.bodies[m.deck_sdofs[c.index].body];
+          const Vec3 a_g = b.motion >= 0 ? model::evaluate_motion(m.motions[b.motion], t, modes.motion_phase_t_s).a : Vec3::Zero();
+          return a_g[c.component] + (c.component == 1 ? r.ddu_mps2 : 0.0);
+        }
         case S::GroundAcc: return r.ground_acc_mps2;
         case S::DeckForce: return r.restoring_force_N;
         default: return r.ductility;

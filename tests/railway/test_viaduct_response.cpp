@@ -88,6 +88,9 @@ TEST(ViaductResponse, VeryStiffLinearViaductGivesThePrescribedSectionRun) {
               "(peak %.1f mm); deck |u| <= %.2e m\n",
               da.t_s, da.wheel.c_str(), da.criterion.c_str(), db.t_s, db.wheel.c_str(), db.criterion.c_str(), worst * 1e3,
               peak * 1e3, u_max);
+  std::printf("  cost: prescribed %ld steps, %ld explicit RHS, %.3f s wall; stiff viaduct %ld steps, %ld explicit RHS, %.3f s wall\n",
+              a.r.stats.steps, a.r.stats.rhs_explicit, a.r.stats.wall_time_s, b.r.stats.steps, b.r.stats.rhs_explicit,
+              b.r.stats.wall_time_s);
   EXPECT_EQ(da.wheel, db.wheel);
   EXPECT_EQ(da.criterion, db.criterion);
   EXPECT_NEAR(db.t_s, da.t_s, 0.005);
