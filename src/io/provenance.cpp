@@ -24,7 +24,8 @@ namespace {
 
 // Maps left absent when absent: their presence switches something on.
 bool presence_matters(const std::string& path) {
-  return path == "vehicle" || path == "train" || path == "excitation" || path == "excitation.sine";
+  return path == "vehicle" || path == "train" || path == "excitation" || path == "excitation.sine" ||
+         path == "viaduct_response";
 }
 
 // File-name keys, relative to the case file's folder when read.

@@ -14,6 +14,7 @@
 #include "quakerail/io/case_file.hpp"
 #include "quakerail/model/dynamics.hpp"
 #include "quakerail/solve/simulation.hpp"
+#include "allocation_counter.hpp"
 
 using namespace quakerail;
 
@@ -146,6 +147,26 @@ TEST(ViaductResponse, WithoutInteractionTheDeckMovesAsTheSdofAlone) {
   EXPECT_GT(peak, 1e-3);
   EXPECT_LT(worst, 1e-4 * peak);
   EXPECT_GT(diff_on, 1e-3 * peak);
+}
+
+TEST(ViaductResponse, RightHandSideAndEventsDoNotAllocate) {
+  const io::Case c = io::load_case(case_path("single_car_viaduct_elcentro.yaml"));
+  const model::Model& m = c.model;
+  ASSERT_EQ(m.deck_sdofs.size(), 1u);
+  std::vector<double> y = model::reference_state(m), ydot(m.n_state()), g(m.n_roots);
+  y[m.bodies[m.deck_sdofs[0].body].q_offset] = 0.05;  // on a yield branch after the first event
+  model::Workspace ws(m);
+  model::Modes modes = model::modes_from_state(m, 1.0, y.data(), ws);
+  modes.hy_state[0] = model::next_hysteretic_state(m.deck_sdofs[0].law, modes.hy_state[0], model::HystereticEvent::Upper, 0.05);
+  for (auto part : {model::Part::All, model::Part::Implicit, model::Part::Explicit}) model::rhs(m, modes, part, 1.0, y.data(), ydot.data(), ws);
+  model::root_functions(m, modes, 1.0, y.data(), g.data(), ws);
+  const std::size_t before = quakerail::testing::allocation_count();
+  for (int i = 0; i < 10; ++i) {
+    for (auto part : {model::Part::All, model::Part::Implicit, model::Part::Explicit})
+      model::rhs(m, modes, part, 1.0 + 1e-3 * i, y.data(), ydot.data(), ws);
+    model::root_functions(m, modes, 1.0 + 1e-3 * i, y.data(), g.data(), ws);
+  }
+  EXPECT_EQ(quakerail::testing::allocation_count() - before, 0u);
 }
 
 TEST(ViaductResponse, BadKeysNameFileLineKeyRangeAndUnit) {
