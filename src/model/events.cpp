@@ -37,7 +37,7 @@ Modes modes_from_state(const Model& m, double t, const double* y, Workspace& ws)
       modes.cp_segment[2 * k] = j1;
       modes.cp_segment[2 * k + 1] = j2;
     }
-  for (const DeckSdof& d : m.deck_sdofs) modes.hy_state.push_back(initial_hysteretic_state(d.law, y[m.bodies[d.body].q_offset]));
+  for (const DeckSdof& d : m.deck_sdofs) modes.hy_state.push_back(initial_hysteretic_state(d.law));
   modes.root_mask_dir.assign(m.n_roots, 0);
   return modes;
 }

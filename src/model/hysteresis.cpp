@@ -34,7 +34,7 @@ const char* branch_name(HystereticBranch b) {
   return "?";
 }
 
-HystereticState initial_hysteretic_state(const HystereticLaw& law, double u_m) {
+HystereticState initial_hysteretic_state(const HystereticLaw& law) {
   HystereticState s;
   if (law.kind == HystereticKind::Linear) return s;
   const double uy = law.yield_displacement_m();

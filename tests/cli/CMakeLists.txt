@@ -104,7 +104,7 @@ add_test(NAME cli.install_finds_scripts_and_data COMMAND ${CMAKE_COMMAND} -DBUIL
          -DSOURCE=${PROJECT_SOURCE_DIR} -DPREFIX=${CMAKE_CURRENT_BINARY_DIR}/install_prefix
          -P ${CMAKE_CURRENT_SOURCE_DIR}/install.cmake)
 # `check` validates study files: the bundled ones, and a typo in an override named at its study line.
-foreach(study fig09_single_car fig13_three_car fragility_demo_single_car)
+foreach(study fig09_single_car fig13_three_car fragility_demo_single_car structure_period_single_car)
   add_test(NAME cli.check_study_${study} COMMAND quakerail check ${cases}/studies/${study}.yaml)
   set_tests_properties(cli.check_study_${study} PROPERTIES PASS_REGULAR_EXPRESSION "valid study")
 endforeach()

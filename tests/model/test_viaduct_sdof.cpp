@@ -265,7 +265,7 @@ TEST(ViaductSdof, CloughRulesReloadTowardsThePreviousPeak) {
   // The state machine alone, by hand: k = 1, F_y = 1 (u_y = 1), alpha = 0.1.
   const model::HystereticLaw law{model::HystereticKind::Clough, 1.0, 1.0, 0.1};
   using E = model::HystereticEvent;
-  model::HystereticState s = model::initial_hysteretic_state(law, 0.0);
+  model::HystereticState s = model::initial_hysteretic_state(law);
   EXPECT_DOUBLE_EQ(model::restoring_force(law, s, 0.5).force_N, 0.5);  // elastic up to yield
   EXPECT_DOUBLE_EQ(model::branch_ends(law, s).upper_m, 1.0);
   s = model::next_hysteretic_state(law, s, E::Upper, 1.0);  // yields

@@ -11,7 +11,7 @@ quakerail_add_test(test_train
 quakerail_add_test(test_single_car SOURCES test_single_car.cpp LIBS quakerail_io quakerail_railway quakerail_solve)
 
 # The single-car case files are valid (`quakerail check` exits 0).
-foreach(case single_car_sine_2Hz single_car_elcentro)
+foreach(case single_car_sine_2Hz single_car_elcentro single_car_viaduct_elcentro)
   add_test(NAME test_single_car.check_${case} COMMAND quakerail check ${PROJECT_SOURCE_DIR}/cases/${case}.yaml)
 endforeach()
 

@@ -36,8 +36,8 @@ struct HystereticState {
   double peak_neg_m = 0;        // smallest displacement on the backbone, at most -u_y [m]
 };
 
-/// The virgin state: the elastic line through the origin (u is not used: every law starts there).
-HystereticState initial_hysteretic_state(const HystereticLaw& law, double u_m);
+/// The virgin state: the elastic line through the origin (every law starts there).
+HystereticState initial_hysteretic_state(const HystereticLaw& law);
 
 /// Backbone force at u [N].
 double backbone_force(const HystereticLaw& law, double u_m);
