@@ -11,7 +11,7 @@ quakerail_add_test(test_train
 quakerail_add_test(test_single_car SOURCES test_single_car.cpp LIBS quakerail_io quakerail_railway quakerail_solve)
 
 # The single-car case files are valid (`quakerail check` exits 0).
-foreach(case single_car_sine_2Hz single_car_elcentro)
+foreach(case single_car_sine_2Hz single_car_elcentro single_car_viaduct_elcentro)
   add_test(NAME test_single_car.check_${case} COMMAND quakerail check ${PROJECT_SOURCE_DIR}/cases/${case}.yaml)
 endforeach()
 
@@ -27,3 +27,7 @@ target_include_directories(test_part_contact_railway PRIVATE ${PROJECT_SOURCE_DI
 # derailing input no device lets the car go farther than none.
 quakerail_add_test(test_countermeasures SOURCES test_countermeasures.cpp LIBS quakerail_io quakerail_railway quakerail_solve)
 target_include_directories(test_countermeasures PRIVATE ${PROJECT_SOURCE_DIR}/tests/solve)
+
+# The responding viaduct (issue 19): a stiff viaduct gives the prescribed run, the deck without
+# interaction is the SDOF alone, bad keys are reported with file:line.
+quakerail_add_test(test_viaduct_response SOURCES test_viaduct_response.cpp ${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cpp LIBS quakerail_io quakerail_railway quakerail_solve)
