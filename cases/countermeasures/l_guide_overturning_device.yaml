@@ -24,11 +24,11 @@ solver:
   atol_velocity_mps: 1.0e-4
   atol_internal: 1.0e-7
 vehicle: {file: ../data/vehicles/shinkansen_reference.yaml}
-# Fasteners that can break (per fastener, both clips; assumed, docs/countermeasures.md): 100 kN
-# lateral, 60 kN uplift; and the rail overturning prevention device: two brackets per rail
+# Fasteners that can break (per fastener, both clips; assumed, docs/countermeasures.md): 200 kN
+# lateral, 120 kN uplift; and the rail overturning prevention device: two brackets per rail
 # piece on both sides of the rail, 2 mm from the web at 0.09 m above the foot (assumed).
 track:
-  fastener_strength_N: [0, 100000, 60000]
+  fastener_strength_N: [0, 200000, 120000]
   overturning_device: {count: 2, gap_m: 0.002, height_m: 0.09}
 excitation:
   sine: {axis: y, frequency_hz: 2.0, amplitude_mm: 80, cycles: 5, start_s: 0.0}

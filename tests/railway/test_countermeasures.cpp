@@ -246,3 +246,20 @@ TEST(Countermeasures, RailOnBrokenFastenersRollsUnlessTheOverturningDeviceHoldsI
   EXPECT_LT(braced.final_speed_mps, 1e-3);
   EXPECT_LT(braced.residual_N.norm(), 1e-3 * 0.8 * 64e3) << "element forces balance the push and the load";
 }
+
+// The two L-guide cases on fasteners that can break: every clip of the car is breakable (48: 4
+// pieces x 2 rails x 3 fasteners x 2 foot edges) with a bearing, every rail piece has its slab
+// pair, and only the second has the brackets (2 per piece).
+TEST(Countermeasures, FastenerCasesBuildBreakableClipsAndTheDevice) {
+  for (const char* name : {"l_guide_breakable_fasteners", "l_guide_overturning_device"}) {
+    const io::Case c = io::load_case(device_case(name));
+    int clips = 0, brackets = 0, rail_slab = 0;
+    for (const auto& e : c.model.spring_dampers)
+      clips += e.breakable() && e.broken == model::SpringDamper::Broken::Bearing && e.z_offset >= 0;
+    for (const auto& e : c.model.multilinear_springs) brackets += e.name.find(".overturning_device") != std::string::npos;
+    for (const auto& p : c.model.part_contacts) rail_slab += p.name.find("rail") == 5 && p.name.find("/car1.slab") != std::string::npos;
+    EXPECT_EQ(clips, 48) << name;
+    EXPECT_EQ(rail_slab, 8) << name;
+    EXPECT_EQ(brackets, std::string(name) == "l_guide_overturning_device" ? 16 : 0) << name;
+  }
+}

@@ -12,7 +12,7 @@
 # bogie: origin at its centre of mass, rail top at z = -0.51 m).
 # Outcome: summary.json post_derailment (max_lateral_deviation_m, device forces).
 case:
-  name: countermeasure_l_guide_weak_fasteners
+  name: countermeasure_l_guide_breakable_fasteners
   description: "single car, 2 Hz / 80 mm lateral sine (derails, thrown sideways), 5 s; device: L-shaped vehicle guide on every axle box, on fasteners that can break (no overturning prevention device)"
 time:
   end_s: 5.0
@@ -24,10 +24,10 @@ solver:
   atol_velocity_mps: 1.0e-4
   atol_internal: 1.0e-7
 vehicle: {file: ../data/vehicles/shinkansen_reference.yaml}
-# Fasteners that can break (per fastener, both clips; assumed, docs/countermeasures.md): 100 kN
-# lateral, 60 kN uplift. A broken clip leaves the rail bearing on its pad with friction 0.5.
+# Fasteners that can break (per fastener, both clips; assumed, docs/countermeasures.md): 200 kN
+# lateral, 120 kN uplift. A broken clip leaves the rail bearing on its pad with friction 0.5.
 track:
-  fastener_strength_N: [0, 100000, 60000]
+  fastener_strength_N: [0, 200000, 120000]
 excitation:
   sine: {axis: y, frequency_hz: 2.0, amplitude_mm: 80, cycles: 5, start_s: 0.0}
 contact: {}
