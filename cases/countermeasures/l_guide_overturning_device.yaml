@@ -10,7 +10,10 @@
 # the section frame (origin on the slab top at the track centre line; rail top at z = 0.204 m),
 # vehicle parts in their body's frame (wheelset: origin on the axle, rail top at z = -0.43 m;
 # bogie: origin at its centre of mass, rail top at z = -0.51 m).
-# Outcome: summary.json post_derailment (max_lateral_deviation_m, device forces).
+# Outcome: summary.json post_derailment (max_lateral_deviation_m, device forces, rails).
+# This case: the L-guide on fasteners that can break, with the rail overturning prevention
+# device. Measured (2026-12-18): derails at 0.463 s, no clip breaks (the brackets take up to
+# 1.0 MN over the car), rails within 2.7 deg, wheelsets 0.135 m from the centre line, 29 s of CPU.
 case:
   name: countermeasure_l_guide_overturning_device
   description: "single car, 2 Hz / 80 mm lateral sine (derails, thrown sideways), 5 s; device: L-shaped vehicle guide on every axle box, fasteners that can break, and the rail overturning prevention device (JR East combination)"
