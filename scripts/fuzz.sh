@@ -49,8 +49,8 @@ seed fuzz_ground_motion 03 tests/study/data/suite/target.csv
 
 # Dictionary of the case targets: every case-file key (docs/case_file.md) and enum value.
 dict="$work/case_keys.dict"
-grep -o '^| `[A-Za-z_0-9.]*`' docs/case_file.md | tr -d '|` ' | sort -u | sed 's/.*/"&:"/' >"$dict"
-grep -o '`[a-z_0-9]*`' docs/case_file.md | tr -d '`' | sort -u | sed 's/.*/"&"/' >>"$dict"
+grep -o '^| `[A-Za-z_0-9.]\+`' docs/case_file.md | tr -d '|` ' | sort -u | sed 's/.*/"&:"/' >"$dict"
+grep -o '`[a-z_0-9]\+`' docs/case_file.md | tr -d '`' | sort -u | sed 's/.*/"&"/' >>"$dict"
 
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:suppressions=$PWD/scripts/sanitizers/lsan.supp"
 export LSAN_OPTIONS="suppressions=$PWD/scripts/sanitizers/lsan.supp"
