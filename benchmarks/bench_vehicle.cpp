@@ -91,6 +91,25 @@ void BM_VehicleJacobianPlusKlu(benchmark::State& state, const std::string& name)
   state.counters["nnz"] = static_cast<double>(jac.pattern().nnz());
 }
 
+// Partial refresh (solver.jacobian_partial_refresh): only car 1 of three, as after a contact
+// transition of the lead car.
+void BM_VehicleJacobianCar1Only(benchmark::State& state, const std::string& name) {
+  const Settled s = settled(name);
+  solve::OdeSystem sys(s.c.model);
+  solve::ColouredJacobian jac(s.c.model, model::Part::Implicit);
+  std::vector<double> f0(s.c.model.n_state()), values(jac.pattern().nnz());
+  sys.rhs(model::Part::Implicit, 0.1, s.y.data(), f0.data());
+  jac.evaluate(sys, 0.1, s.y.data(), f0.data(), values.data());
+  std::vector<char> refresh(jac.n_blocks(), 0);
+  refresh[0] = 1;
+  for (auto _ : state) {
+    jac.evaluate_blocks(sys, 0.1, s.y.data(), f0.data(), values.data(), refresh);
+    benchmark::DoNotOptimize(values.data());
+  }
+  state.counters["wheel_evals"] = static_cast<double>(jac.last_wheel_evaluations());
+  state.counters["wheel_evals_full"] = static_cast<double>(jac.wheel_evaluations());
+}
+
 }  // namespace
 
 BENCHMARK_CAPTURE(BM_VehicleRhs, single_car_all, "single_car_sine_0p5Hz_520mm", model::Part::All);
@@ -101,6 +120,9 @@ BENCHMARK_CAPTURE(BM_VehicleJacobian, single_car_all_wheels, "single_car_sine_0p
 BENCHMARK_CAPTURE(BM_VehicleJacobian, single_car, "single_car_sine_0p5Hz_520mm", true);
 BENCHMARK_CAPTURE(BM_VehicleJacobian, three_car_all_wheels, "three_car_in_phase_1Hz", false);
 BENCHMARK_CAPTURE(BM_VehicleJacobian, three_car, "three_car_in_phase_1Hz", true);
+BENCHMARK_CAPTURE(BM_VehicleJacobianCar1Only, three_car, "three_car_in_phase_1Hz");
+BENCHMARK_CAPTURE(BM_VehicleRhs, single_car_elcentro_all, "single_car_elcentro", model::Part::All);
+BENCHMARK_CAPTURE(BM_VehicleRhs, single_car_viaduct_all, "single_car_viaduct_elcentro", model::Part::All);
 BENCHMARK_CAPTURE(BM_VehicleJacobianPlusKlu, single_car, "single_car_sine_0p5Hz_520mm");
 BENCHMARK_CAPTURE(BM_VehicleJacobianPlusKlu, three_car, "three_car_in_phase_1Hz");
 BENCHMARK_MAIN();

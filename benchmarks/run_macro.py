@@ -6,7 +6,11 @@ them, and writes OUT (default benchmarks/results/macro.json) with, per run, wall
 time, real-time factor, steps, evaluations and derailment, and per comparison the rows of
 work_precision.csv. Usage (from the repository root, after scripts/setup.sh):
 
-    python3 benchmarks/run_macro.py [--out FILE] [--only runs|compare] [--end-s T]
+    python3 benchmarks/run_macro.py [--out FILE] [--only runs|compare|scaling] [--end-s T]
+
+`--only scaling` runs the cost-per-car table of issue 17: cases/sixteen_car_in_phase_1Hz.yaml with
+`train.cars` = 1, 3, 6, 12, 16 for 5 s, with ImEx and with the central difference, then the whole
+15-s sixteen-car case with ImEx.
 
 `--end-s T` shortens every case to T seconds (a smoke run; the numbers in benchmarks/README.md
 are from the full cases). Nothing else should run on the machine while it measures.
@@ -44,6 +48,13 @@ COMPARES = [
     # 6.68 s, after the derailment); 1e-7 is used.
     ("three_car_car1_only_520mm", "cases/three_car_car1_only_0p5Hz_520mm.yaml", "cd,imex", 3, 1e-7),
 ]
+
+
+# The cost-per-car table: (cars, scheme) for 5 s of the in-phase 1 Hz / 30 mm case.
+SCALING_CASE = "cases/sixteen_car_in_phase_1Hz.yaml"
+SCALING_CARS = [1, 3, 6, 12, 16]
+SCALING_SCHEMES = ["imex", "cd"]
+SCALING_END_S = 5.0
 
 
 def git_commit():
@@ -117,7 +128,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", default=os.path.join(ROOT, "benchmarks", "results", "macro.json"))
     ap.add_argument("--exe", default=os.path.join(ROOT, "build", "quakerail"))
-    ap.add_argument("--only", choices=["runs", "compare"])
+    ap.add_argument("--only", choices=["runs", "compare", "scaling"])
     ap.add_argument("--end-s", type=float, default=0.0, help="shorten every case to this end time [s]")
     ap.add_argument("--select", default="", help="comma-separated names of the runs/comparisons to do (default: all)")
     a = ap.parse_args()
@@ -127,11 +138,11 @@ def main():
         "date": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
         "commit": git_commit(), "cpu": cpu_model(), "cores": os.cpu_count(), "end_s_override": a.end_s or None,
         "paper_reference": "LS-DYNA, about 45 min per 15-s three-car case on a dual-core PC (Goto et al. 2025)",
-        "runs": [], "compare": [],
+        "runs": [], "compare": [], "scaling": [],
     }
     selected = set(filter(None, a.select.split(",")))
     with tempfile.TemporaryDirectory(prefix="quakerail_macro_") as tmp:
-        if a.only != "compare":
+        if a.only not in ("compare", "scaling"):
             for name, case, sets in RUNS:
                 if selected and name not in selected:
                     continue
@@ -139,7 +150,22 @@ def main():
                 print(f"{name:34} wall {r['wall_time_s']:8.2f} s  RTF {r['real_time_factor']:7.3f}  "
                       f"steps {r['solver']['steps']:7}  jac {r['solver']['jacobian_evals']:6}", flush=True)
                 result["runs"].append(r)
-        if a.only != "runs":
+        if a.only == "scaling":
+            for scheme in SCALING_SCHEMES:
+                for cars in SCALING_CARS:
+                    name = f"in_phase_{cars}_cars_{scheme}"
+                    r = run_case(a.exe, name, SCALING_CASE, [f"train.cars={cars}", f"solver.scheme={scheme}"],
+                                 a.end_s or SCALING_END_S, tmp)
+                    r["cars"], r["scheme"] = cars, scheme
+                    r["wall_per_car_s"] = round(r["wall_time_s"] / cars, 4)
+                    print(f"{name:34} wall {r['wall_time_s']:8.2f} s  per car {r['wall_per_car_s']:7.3f} s  "
+                          f"steps {r['solver']['steps']:7}  jac {r['solver']['jacobian_evals']:6}", flush=True)
+                    result["scaling"].append(r)
+            r = run_case(a.exe, "sixteen_car_in_phase_15s_imex", SCALING_CASE, [], a.end_s, tmp)
+            print(f"{'sixteen_car_in_phase_15s_imex':34} wall {r['wall_time_s']:8.2f} s  RTF {r['real_time_factor']:7.3f}  "
+                  f"steps {r['solver']['steps']:7}  jac {r['solver']['jacobian_evals']:6}", flush=True)
+            result["runs"].append(r)
+        if a.only not in ("runs", "scaling"):
             for name, case, schemes, levels, reference_rtol in COMPARES:
                 if selected and name not in selected:
                     continue

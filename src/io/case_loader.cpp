@@ -165,6 +165,7 @@ solve::SolverOptions read_solver(const View& sv) {
   o.jacobian_max_age_steps = sv.integer("jacobian_max_age_steps");
   o.max_error_test_failures = static_cast<int>(sv.integer("max_error_test_failures"));
   o.jacobian_reuse_on_retry = sv.boolean("jacobian_reuse_on_retry");
+  o.jacobian_partial_refresh = sv.boolean("jacobian_partial_refresh");
   o.max_nonlinear_iters = static_cast<int>(sv.integer("max_nonlinear_iters"));
   o.predictor = static_cast<int>(sv.integer("predictor"));
   o.deduce_implicit_rhs = sv.boolean("deduce_implicit_rhs");

@@ -129,6 +129,7 @@ const Schema kSolverSchema{
         string("erk_table").def("DORMAND_PRINCE_7_4_5").doc("ARKODE ERK table name without the ARKODE_ prefix"),
         integer("jacobian_max_age_steps").min(1).def("20").doc("steps between Jacobian updates"),
         boolean("jacobian_reuse_on_retry").def("true").doc("imex/dirk: a step retried after a Newton failure keeps the Jacobian just evaluated in the failed attempt (once per step; docs/solvers.md)"),
+        boolean("jacobian_partial_refresh").def("true").doc("imex/dirk, trains: a new Jacobian rewrites only the cars whose modes or contact regimes changed since their last refresh or that are older than jacobian_max_age_steps (docs/solvers.md)"),
         integer("max_error_test_failures").min(1).max(100).def("20").doc("adaptive schemes: error-test failures allowed in one step before the run fails (ARKODE's default: 7)"),
         integer("max_nonlinear_iters").min(0).max(50).def("6").doc("imex/dirk: Newton iterations per stage before a convergence failure, 0 = ARKODE's default (3); docs/solvers.md"),
         integer("predictor").min(-1).max(5).def("3").doc("imex/dirk: ARKODE predictor method for the Newton initial guess (0 trivial, 3 cutoff order, ... 5), -1 = ARKODE's default (0); docs/solvers.md"),

@@ -17,7 +17,9 @@ namespace {
 
 nlohmann::json stats_json(const solve::SolverStats& s) {
   return {{"steps", s.steps}, {"failed_steps", s.failed_steps}, {"rhs_explicit", s.rhs_explicit},
-          {"rhs_implicit", s.rhs_implicit}, {"jacobian_evals", s.jacobian_evals}, {"linear_setups", s.linear_setups},
+          {"rhs_implicit", s.rhs_implicit}, {"jacobian_evals", s.jacobian_evals},
+          {"partial_jacobian_evals", s.partial_jacobian_evals}, {"jacobian_blocks_refreshed", s.jacobian_blocks_refreshed},
+          {"linear_setups", s.linear_setups},
           {"nonlinear_iters", s.nonlinear_iters}, {"restarts", s.restarts}, {"stable_step_s", s.stable_step_s},
           {"stable_step_min_s", s.stable_step_min_s}, {"stable_step_estimates", s.stable_step_estimates}};
 }
@@ -29,6 +31,8 @@ solve::SolverStats stats_from(const nlohmann::json& j) {
   s.rhs_explicit = j.at("rhs_explicit");
   s.rhs_implicit = j.at("rhs_implicit");
   s.jacobian_evals = j.at("jacobian_evals");
+  s.partial_jacobian_evals = j.value("partial_jacobian_evals", 0L);  // checkpoints before these counters
+  s.jacobian_blocks_refreshed = j.value("jacobian_blocks_refreshed", 0L);
   s.linear_setups = j.at("linear_setups");
   s.nonlinear_iters = j.at("nonlinear_iters");
   s.restarts = j.at("restarts");

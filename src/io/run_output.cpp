@@ -161,6 +161,8 @@ nlohmann::json solver_stats_json(const solve::SolverStats& s) {
           {"rhs_explicit_evals", s.rhs_explicit},
           {"rhs_implicit_evals", s.rhs_implicit},
           {"jacobian_evals", s.jacobian_evals},
+          {"partial_jacobian_evals", s.partial_jacobian_evals},
+          {"jacobian_blocks_refreshed", s.jacobian_blocks_refreshed},
           {"linear_setups", s.linear_setups},
           {"nonlinear_iters", s.nonlinear_iters},
           {"roots", s.roots},

@@ -132,7 +132,8 @@ void apply_spring_bearings(const Model& m, const Modes& modes, Part part, const 
                            Workspace& ws) {
   for (size_t k = 0; k < m.spring_dampers.size(); ++k) {
     const SpringDamper& e = m.spring_dampers[k];
-    if (e.z_offset < 0 || !is_broken(modes, k) || !selected(part, e.implicit)) continue;
+    if (e.z_offset < 0 || !is_broken(modes, k) || !selected(part, e.implicit) || !ws.kept(&ElementMask::spring_dampers, k))
+      continue;
     if (modes.sd_broken[k] == 2) {  // lifted off its pad: no force, the bristle relaxes
       ws.sd_force_F[k].setZero();
       const double beta = e.bearing_friction.relaxation_rate;
@@ -170,11 +171,11 @@ static void apply_coupler(const Model& m, const Modes& modes, size_t k, Workspac
 void apply_elements(const Model& m, const Modes& modes, Part part, Workspace& ws) {
   for (size_t k = 0; k < m.spring_dampers.size(); ++k) {
     const SpringDamper& e = m.spring_dampers[k];
-    if (selected(part, e.implicit)) apply_spring_damper(e, modes, k, ws);
+    if (selected(part, e.implicit) && ws.kept(&ElementMask::spring_dampers, k)) apply_spring_damper(e, modes, k, ws);
   }
   for (size_t k = 0; k < m.multilinear_springs.size(); ++k) {
     const MultilinearSpring& e = m.multilinear_springs[k];
-    if (!selected(part, e.implicit)) continue;
+    if (!selected(part, e.implicit) || !ws.kept(&ElementMask::multilinear_springs, k)) continue;
     const int j = modes.ml_segment[k];
     const double s = stroke_value(e.stroke, ws);
     const double c = engaged_damping(e, j, s);
@@ -185,14 +186,14 @@ void apply_elements(const Model& m, const Modes& modes, Part part, Workspace& ws
   }
   for (size_t k = 0; k < m.windowed_dampers.size(); ++k) {
     const WindowedDamper& e = m.windowed_dampers[k];
-    if (!selected(part, e.implicit)) continue;
+    if (!selected(part, e.implicit) || !ws.kept(&ElementMask::windowed_dampers, k)) continue;
     const double f = modes.wd_active[k] ? e.damping_Ns_per_m * stroke_rate(e.stroke, ws) : 0.0;
     if (f != 0.0) apply_stroke_force(e.stroke, f, ws);
     ws.wd_stroke[k] = stroke_value(e.stroke, ws);
     ws.wd_force[k] = f;
   }
   for (size_t k = 0; k < m.couplers.size(); ++k)
-    if (selected(part, m.couplers[k].implicit)) apply_coupler(m, modes, k, ws);
+    if (selected(part, m.couplers[k].implicit) && ws.kept(&ElementMask::couplers, k)) apply_coupler(m, modes, k, ws);
 }
 
 }  // namespace quakerail::model

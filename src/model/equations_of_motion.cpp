@@ -137,7 +137,12 @@ void kinematic_rates(const Model& m, const double* y, double* qdot) {
 
 // M(q) dv/dt = Q_elements + Q_gravity - h(q, v);  dq/dt = map(q) v.
 void rhs(const Model& m, const Modes& modes, Part part, double t, const double* y, double* ydot,
-         Workspace& ws) {
+         Workspace& ws, const ElementMask* mask) {
+  struct MaskScope {  // the mask holds for this evaluation only, even if a stage throws
+    Workspace& ws;
+    ~MaskScope() { ws.mask = nullptr; }
+  } scope{ws};
+  ws.mask = mask;
   compute_kinematics(m, modes, t, y, ws);
   for (size_t i = 0; i < m.bodies.size(); ++i) {
     ws.force_W[i].setZero();

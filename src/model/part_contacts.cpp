@@ -9,6 +9,7 @@ void apply_part_contacts(const Model& m, Part part, const double* y, double* ydo
   // pair is idle as a whole while it has moved less than its slack: the smallest margin of its
   // pairs' own idle tests at `ref`; pose_motion_bound is a metric, so each pair's test then holds.
   for (size_t g = 0; g < m.part_body_pairs.size(); ++g) {
+    if (!ws.kept(&ElementMask::part_body_pairs, g)) continue;
     const int bv = m.part_body_pairs[g][0], bt = m.part_body_pairs[g][1];
     ws.pc_body_pose[g] = {ws.R_WB[bt].transpose() * ws.R_WB[bv], ws.R_WB[bt].transpose() * (ws.p_W[bv] - ws.p_W[bt])};
     Workspace::PartGroup& grp = ws.pc_group[g];
@@ -17,6 +18,7 @@ void apply_part_contacts(const Model& m, Part part, const double* y, double* ydo
   }
   for (size_t k = 0; k < m.part_contacts.size(); ++k) {
     const PartContact& c = m.part_contacts[k];
+    if (!ws.kept(&ElementMask::part_body_pairs, c.body_pair)) continue;  // all pairs of two bodies, or none
     Workspace::PartGroup& grp = ws.pc_group[c.body_pair];
     const bool in_part = part == Part::All || (part == Part::Implicit) == c.implicit;
     const double beta = c.law.friction.relaxation_rate;
@@ -82,7 +84,7 @@ void apply_part_contacts(const Model& m, Part part, const double* y, double* ydo
   }
   for (size_t g = 0; g < m.part_body_pairs.size(); ++g) {
     Workspace::PartGroup& grp = ws.pc_group[g];
-    if (grp.idle) continue;
+    if (grp.idle || !ws.kept(&ElementMask::part_body_pairs, g)) continue;
     grp.slack = grp.next_slack < 1e299 ? grp.next_slack : -1.0;
     grp.ref = ws.pc_body_pose[g];
   }

@@ -7,7 +7,7 @@ namespace quakerail::model {
 void apply_wheel_contacts(const Model& m, Part part, const double* y, double* ydot, Workspace& ws) {
   for (size_t k = 0; k < m.wheel_contacts.size(); ++k) {
     const WheelContact& c = m.wheel_contacts[k];
-    if (!(part == Part::All || (part == Part::Implicit) == c.implicit)) continue;
+    if (!(part == Part::All || (part == Part::Implicit) == c.implicit) || !ws.kept(&ElementMask::wheel_contacts, k)) continue;
 
     // Wheel frame W: axes of the wheelset, origin at the wheel's taping-line plane on the axle.
     const int s = c.wheelset;

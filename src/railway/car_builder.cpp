@@ -1,4 +1,5 @@
 // One car and its track section expanded into bodies and elements of the generic Model.
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -280,6 +281,7 @@ CarLayout add_car(Model& m, const VehicleParameters& v, const TrackParameters& t
                   const std::string& prefix, double x_offset_m, int section_motion) {
   check_parameters(m, v, t, section_motion);
   Builder B{m, prefix};
+  const size_t first_body = m.bodies.size();
   const double g = -m.gravity_W.z();  // weights of the preloads [m/s^2]
   const Stations st(x_offset_m, v.geometry);
   CarLayout L;
@@ -299,6 +301,10 @@ CarLayout add_car(Model& m, const VehicleParameters& v, const TrackParameters& t
   env.z_min_m = -t.deck_top_below_slab_top_m;
   env.bodies = {L.carbody, L.bogies[0], L.bogies[1], L.wheelsets[0], L.wheelsets[1], L.wheelsets[2], L.wheelsets[3]};
   m.structure_envelopes.push_back(env);
+  // One Jacobian block per car with its section and rails (solve::ColouredJacobian).
+  int block = 0;
+  for (size_t i = 0; i < first_body; ++i) block = std::max(block, m.bodies[i].block + 1);
+  for (size_t i = first_body; i < m.bodies.size(); ++i) m.bodies[i].block = block;
   return L;
 }
 

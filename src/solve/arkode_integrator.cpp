@@ -48,6 +48,7 @@ ArkodeIntegrator::ArkodeIntegrator(OdeSystem& sys, const SolverOptions& opt, dou
   const int n = sys.size();
   check(SUNContext_Create(nullptr, &ctx_), "SUNContext_Create");
   y_ = N_VNew_Serial(n, ctx_);
+  weights_ = N_VClone(y_);
   check_ptr(y_, "N_VNew_Serial");
   std::copy(y0, y0 + n, N_VGetArrayPointer(y_));
 
@@ -135,6 +136,7 @@ ArkodeIntegrator::~ArkodeIntegrator() {
   if (LS_) SUNLinSolFree(LS_);
   if (A_) SUNMatDestroy(A_);
   if (atol_) N_VDestroy(atol_);
+  if (weights_) N_VDestroy(weights_);
   if (y_) N_VDestroy(y_);
   if (ctx_) SUNContext_Free(&ctx_);
 }
@@ -206,8 +208,7 @@ int ArkodeIntegrator::linsys(double t, N_Vector y, N_Vector, SUNMatrix A, SUNMat
       self->jacobian_reused_ = false;
       double* f0 = N_VGetArrayPointer(tmp1);
       self->sys_.rhs(self->implicit_part_, t, N_VGetArrayPointer(y), f0);
-      const bool ok = self->jacobian_->evaluate(self->sys_, t, N_VGetArrayPointer(y), f0,
-                                                self->jac_values_.data());
+      const bool ok = self->refresh_jacobian(step, t, N_VGetArrayPointer(y), f0);
       ++self->jacobian_evals_;
       if (!ok) {
         self->failure_ = "non-finite Jacobian at t = " + std::to_string(t) + " s";
@@ -230,6 +231,59 @@ int ArkodeIntegrator::linsys(double t, N_Vector y, N_Vector, SUNMatrix A, SUNMat
     self->pending_ = std::current_exception();
     return -1;
   }
+}
+
+bool ArkodeIntegrator::refresh_jacobian(long step, double t, const double* y, const double* f0) {
+  ColouredJacobian& J = *jacobian_;
+  const int nb = J.n_blocks();
+  step = total_.steps + (step >= base_.steps ? step - base_.steps : step);  // across restarts
+  const int n = sys_.size();
+  auto full = [&] {
+    block_signature_ = signature_now_;
+    block_step_.assign(nb, step);
+    y_refreshed_.assign(y, y + n);
+    return J.evaluate(sys_, t, y, f0, jac_values_.data());
+  };
+  if (!opt_.jacobian_partial_refresh || nb < 2) return J.evaluate(sys_, t, y, f0, jac_values_.data());
+  // The workspace holds the contacts at y (f0 was just evaluated there).
+  J.mode_signatures(sys_.modes(), sys_.workspace(), signature_now_);
+  // A second request in the step of a partial refresh: the partial one did not do.
+  if (!have_jac_ || step == partial_step_) return full();
+  // Blocks whose modes or contact regimes changed, or that are too old.
+  refresh_.assign(nb, 0);
+  int n_refresh = 0;
+  for (int b = 0; b < nb; ++b) {
+    refresh_[b] = signature_now_[b] != block_signature_[b] || step - block_step_[b] >= opt_.jacobian_max_age_steps;
+    n_refresh += refresh_[b];
+  }
+  if (n_refresh == 0) {
+    // No regime changed: the blocks whose states moved most since their refresh (weighted by the
+    // error weights, so in units of the tolerance), those within a factor 4 of the largest.
+    ARKStepGetErrWeights(mem_, weights_);
+    const double* w = N_VGetArrayPointer(weights_);
+    const auto& block_of = J.state_blocks();
+    moved_.assign(nb, 0.0);
+    for (int i = 0; i < n; ++i)
+      moved_[block_of[i]] = std::max(moved_[block_of[i]], std::abs(y[i] - y_refreshed_[i]) * w[i]);
+    const double largest = *std::max_element(moved_.begin(), moved_.end());
+    for (int b = 0; b < nb; ++b) {
+      refresh_[b] = moved_[b] >= 0.25 * largest;
+      n_refresh += refresh_[b];
+    }
+  }
+  if (n_refresh == nb) return full();
+  for (int b = 0; b < nb; ++b)
+    if (refresh_[b]) {
+      block_signature_[b] = signature_now_[b];
+      block_step_[b] = step;
+    }
+  const auto& block_of = J.state_blocks();
+  for (int i = 0; i < n; ++i)
+    if (refresh_[block_of[i]]) y_refreshed_[i] = y[i];
+  partial_step_ = step;
+  ++partial_jacobian_evals_;
+  blocks_refreshed_ += n_refresh;
+  return J.evaluate_blocks(sys_, t, y, f0, jac_values_.data(), refresh_);
 }
 
 void ArkodeIntegrator::error_handler(int code, const char* module, const char* function, char* msg,
@@ -351,6 +405,8 @@ SolverStats ArkodeIntegrator::stats() const {
   s.rhs_explicit = sys_.rhs_count(Part::Explicit) + (erk_ ? sys_.rhs_count(Part::All) : 0);
   s.rhs_implicit = sys_.rhs_count(Part::Implicit) + (erk_ ? 0 : sys_.rhs_count(Part::All));
   s.restarts = restarts_;
+  s.partial_jacobian_evals = partial_jacobian_evals_;
+  s.jacobian_blocks_refreshed = blocks_refreshed_;
   return s;
 }
 

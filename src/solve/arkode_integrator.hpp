@@ -8,6 +8,7 @@
 #include <sundials/sundials_nvector.h>
 
 #include <exception>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -39,6 +40,7 @@ class ArkodeIntegrator final : public Integrator {
   static void error_handler(int code, const char* module, const char* function, char* msg, void* ud);
   int evaluate(model::Part part, double t, N_Vector y, N_Vector ydot);
   void write_pattern(SUNMatrix M) const;
+  bool refresh_jacobian(long step, double t, const double* y, const double* f0);
   SolverStats read_counters() const;
   int failure_state() const;
   void accumulate_counters();
@@ -64,6 +66,16 @@ class ArkodeIntegrator final : public Integrator {
   std::vector<long> diagonal_;      // CSR position of each diagonal entry
   bool have_jac_ = false;
   long jacobian_evals_ = 0;
+  // Partial refresh (opt_.jacobian_partial_refresh): per block the mode signature and the step of
+  // its last refresh; a new Jacobian rewrites only the blocks whose signature changed or that are
+  // older than opt_.jacobian_max_age_steps (all of them if none qualifies).
+  std::vector<std::uint64_t> block_signature_, signature_now_;
+  std::vector<long> block_step_;
+  std::vector<char> refresh_;
+  std::vector<double> y_refreshed_, moved_;  // each block's states at its refresh; weighted motion since
+  N_Vector weights_ = nullptr;
+  long partial_step_ = -1;                   // step of the last partial refresh
+  long partial_jacobian_evals_ = 0, blocks_refreshed_ = 0;
   // Where the last Jacobian was evaluated (ARKODE step count and stage time) and whether a retry
   // of that step already re-used it (opt_.jacobian_reuse_on_retry).
   long jacobian_step_ = -1;

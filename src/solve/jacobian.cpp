@@ -67,7 +67,7 @@ static std::vector<std::vector<int>> owned_columns(const Model& m) {
 }
 
 ColouredJacobian::ColouredJacobian(const Model& m, Part part, bool reduce_wheels, bool internal_columns)
-    : part_(part), internal_columns_(internal_columns) {
+    : model_(m), part_(part), reduce_wheels_(reduce_wheels), internal_columns_(internal_columns) {
   const int n = m.n_state();
   const auto nb = body_neighbourhoods(m, part);
   const bool kinematics = selected(part, m.split.kinematics_implicit);
@@ -151,21 +151,54 @@ ColouredJacobian::ColouredJacobian(const Model& m, Part part, bool reduce_wheels
   }
   y_work_.assign(n, 0.0);
   f_work_.assign(n, 0.0);
-  build_reduced(m, reduce_wheels);
+  column_body_.assign(n, -1);
+  for (size_t i = 0; i < owned.size(); ++i)
+    for (int j : owned[i]) column_body_[j] = static_cast<int>(i);
+  body_neighbours_.resize(m.bodies.size());
+  for (size_t i = 0; i < m.bodies.size(); ++i) {
+    body_neighbours_[i].assign(nb[i].begin(), nb[i].end());
+    n_blocks_ = std::max(n_blocks_, m.bodies[i].block + 1);
+  }
+  state_block_.assign(n, 0);
+  for (int j = 0; j < n; ++j)
+    if (column_body_[j] >= 0) state_block_[j] = m.bodies[column_body_[j]].block;
+  for (const auto& c : m.part_contacts)
+    for (int l = 0; l < 2; ++l) state_block_[c.z_offset + l] = m.bodies[c.vehicle.body].block;
+  // Part pairs join their two bodies too (their bristle columns reach both).
+  for (const auto& pc : pairs_)
+    for (int a : pc.bodies)
+      for (int b : pc.bodies)
+        if (std::find(body_neighbours_[a].begin(), body_neighbours_[a].end(), b) == body_neighbours_[a].end())
+          body_neighbours_[a].push_back(b);
+  full_ = std::make_unique<Plan>(build_plan(std::vector<char>(m.bodies.size(), 1)));
+  long n_sel = 0;
+  for (const auto& c : m.wheel_contacts) n_sel += selected(part_, c.implicit);
+  wheel_evaluations_full_ = n_sel * (n_colours() + 1);
 }
 
-void ColouredJacobian::build_reduced(const Model& m, bool reduce_wheels) {
-  // Only for the implicit part: the reduced model moves untouched wheels out of it.
+ColouredJacobian::Plan ColouredJacobian::build_plan(const std::vector<char>& body_refreshed) const {
+  const Model& m = model_;
+  Plan plan;
   const int n_groups = n_colours();
-  group_reduced_.assign(n_groups, -1);
+  plan.columns.resize(n_groups);
+  for (int g = 0; g < n_groups; ++g)
+    for (int j : colour_columns_[g])
+      if (column_body_[j] >= 0 && body_refreshed[column_body_[j]]) plan.columns[g].push_back(j);
+  for (const auto& pc : pairs_) {
+    bool refreshed = false;
+    for (int b : pc.bodies) refreshed = refreshed || body_refreshed[b];
+    plan.pair_refreshed.push_back(refreshed);
+  }
+  // Only for the implicit part: the reduced model moves untouched wheels out of it.
+  plan.group_reduced.assign(n_groups, -1);
   std::vector<int> selected_wheels;
   for (size_t k = 0; k < m.wheel_contacts.size(); ++k)
     if (selected(part_, m.wheel_contacts[k].implicit)) selected_wheels.push_back(static_cast<int>(k));
   const long n_sel = static_cast<long>(selected_wheels.size());
-  wheel_evaluations_full_ = n_sel * (n_groups + 1);
-  wheel_evaluations_ = wheel_evaluations_full_;
-  if (!reduce_wheels || part_ != Part::Implicit || n_sel == 0) return;
-
+  long n_active_groups = 0;
+  for (const auto& cols : plan.columns) n_active_groups += !cols.empty();
+  plan.wheel_evaluations = n_sel * (n_active_groups + 1);
+  if (!reduce_wheels_ || part_ != Part::Implicit || n_sel == 0) return plan;
   // Columns whose perturbation changes the inputs of each wheel: the states of its wheelset and
   // of its target bodies, and its own bristle states.
   const int n = pattern_.n;
@@ -192,33 +225,34 @@ void ColouredJacobian::build_reduced(const Model& m, bool reduce_wheels) {
   }
   std::vector<std::vector<char>> sets;       // distinct touched-wheel sets
   std::vector<std::vector<char>> perturbed;  // per set: bodies perturbed by one of its groups
-  wheel_evaluations_ = n_sel;                // f0
+  plan.wheel_evaluations = n_sel;  // f0
   for (int g = 0; g < n_groups; ++g) {
+    if (plan.columns[g].empty()) continue;
     std::vector<char> set(m.wheel_contacts.size(), 0);
     long count = 0;
     for (int k : selected_wheels)
-      for (int j : colour_columns_[g])
+      for (int j : plan.columns[g])
         if (touches[k][j]) {
           set[k] = 1;
           ++count;
           break;
         }
     if (count == n_sel) {
-      wheel_evaluations_ += n_sel;
+      plan.wheel_evaluations += n_sel;
       continue;
     }
     const auto it = std::find(sets.begin(), sets.end(), set);
     if (it != sets.end()) {
-      group_reduced_[g] = static_cast<int>(it - sets.begin());
+      plan.group_reduced[g] = static_cast<int>(it - sets.begin());
     } else {
-      group_reduced_[g] = static_cast<int>(sets.size());
+      plan.group_reduced[g] = static_cast<int>(sets.size());
       sets.push_back(set);
       perturbed.emplace_back(m.bodies.size(), 0);
-      wheel_evaluations_ += count;  // the reduced base evaluation
+      plan.wheel_evaluations += count;  // the reduced base evaluation
     }
-    for (int j : colour_columns_[g])
-      if (body_of_column[j] >= 0) perturbed[group_reduced_[g]][body_of_column[j]] = 1;
-    wheel_evaluations_ += count;
+    for (int j : plan.columns[g])
+      if (body_of_column[j] >= 0) perturbed[plan.group_reduced[g]][body_of_column[j]] = 1;
+    plan.wheel_evaluations += count;
   }
   for (size_t r_i = 0; r_i < sets.size(); ++r_i) {
     const auto& set = sets[r_i];
@@ -229,48 +263,80 @@ void ColouredJacobian::build_reduced(const Model& m, bool reduce_wheels) {
       return false;
     };
     Reduced r;
-    r.model = std::make_unique<Model>(m);
-    Model& rm = *r.model;
-    for (int k : selected_wheels)
-      if (!set[k]) rm.wheel_contacts[k].implicit = false;  // out of the implicit part
-    for (auto& e : rm.spring_dampers)
-      if (e.implicit && !touched({e.a.body, e.b.body, e.frame_body})) e.implicit = false;
-    for (auto& e : rm.multilinear_springs)
-      if (e.implicit && !touched({e.stroke.a.body, e.stroke.b.body, e.stroke.frame_body})) e.implicit = false;
-    for (auto& e : rm.windowed_dampers)
-      if (e.implicit && !touched({e.stroke.a.body, e.stroke.b.body, e.stroke.frame_body})) e.implicit = false;
-    for (auto& e : rm.couplers)
-      if (e.implicit && !touched({e.body_1, e.body_2})) e.implicit = false;
+    model::ElementMask& k = r.mask;
+    k.wheel_contacts.assign(m.wheel_contacts.size(), 0);
+    for (int w : selected_wheels) k.wheel_contacts[w] = set[w];
+    for (const auto& e : m.spring_dampers) k.spring_dampers.push_back(touched({e.a.body, e.b.body, e.frame_body}));
+    for (const auto& e : m.multilinear_springs)
+      k.multilinear_springs.push_back(touched({e.stroke.a.body, e.stroke.b.body, e.stroke.frame_body}));
+    for (const auto& e : m.windowed_dampers)
+      k.windowed_dampers.push_back(touched({e.stroke.a.body, e.stroke.b.body, e.stroke.frame_body}));
+    for (const auto& e : m.couplers) k.couplers.push_back(touched({e.body_1, e.body_2}));
+    for (const auto& bp : m.part_body_pairs) k.part_body_pairs.push_back(touched({bp[0], bp[1]}));
     r.f_base.assign(n, 0.0);
-    reduced_.push_back(std::move(r));
+    plan.reduced.push_back(std::move(r));
   }
-  base_done_.assign(reduced_.size(), 0);
+  plan.base_done.assign(plan.reduced.size(), 0);
+  return plan;
 }
 
 bool ColouredJacobian::evaluate(OdeSystem& sys, double t, const double* y, const double* f0,
                                 double* values) {
+  return run_plan(*full_, sys, t, y, f0, values);
+}
+
+bool ColouredJacobian::evaluate_blocks(OdeSystem& sys, double t, const double* y, const double* f0,
+                                       double* values, const std::vector<char>& refresh) {
+  // One plan per block (built at its first refresh): the block's bodies and those joined to them.
+  // Blocks are refreshed one after the other; a body joined to two of them is refreshed twice, to
+  // the same values.
+  const Model& m = model_;
+  block_plans_.resize(n_blocks_);
+  bool finite = true;
+  long wheel_evaluations = 0;
+  for (int blk = 0; blk < n_blocks_; ++blk) {
+    if (!refresh[blk]) continue;
+    if (!block_plans_[blk]) {
+      std::vector<char> body_refreshed(m.bodies.size(), 0);
+      for (size_t i = 0; i < m.bodies.size(); ++i)
+        if (m.bodies[i].block == blk)
+          for (int b : body_neighbours_[i]) body_refreshed[b] = 1;
+      block_plans_[blk] = std::make_unique<Plan>(build_plan(body_refreshed));
+    }
+    finite = run_plan(*block_plans_[blk], sys, t, y, f0, values) && finite;
+    wheel_evaluations += block_plans_[blk]->wheel_evaluations;
+  }
+  last_wheel_evaluations_ = wheel_evaluations;
+  return finite;
+}
+
+bool ColouredJacobian::run_plan(Plan& plan, OdeSystem& sys, double t, const double* y, const double* f0,
+                                double* values) {
+  last_wheel_evaluations_ = plan.wheel_evaluations;
   const int n = pattern_.n;
   std::copy(y, y + n, y_work_.begin());
   const double sqrt_eps = std::sqrt(std::numeric_limits<double>::epsilon());
   bool finite = true;
-  std::fill(base_done_.begin(), base_done_.end(), 0);
-  for (size_t g = 0; g < colour_columns_.size(); ++g) {
-    const auto& cols = colour_columns_[g];
+  std::fill(plan.base_done.begin(), plan.base_done.end(), 0);
+  for (size_t g = 0; g < plan.columns.size(); ++g) {
+    const auto& cols = plan.columns[g];
+    if (cols.empty()) continue;
     // The group's reference: the full RHS at y (f0), or its reduced model's RHS at y.
     const double* base = f0;
-    const Model* variant = nullptr;
-    if (group_reduced_[g] >= 0) {
-      Reduced& r = reduced_[group_reduced_[g]];
-      variant = r.model.get();
-      if (!base_done_[group_reduced_[g]]) {
-        finite = sys.rhs_of(*variant, part_, t, y, r.f_base.data()) && finite;
-        base_done_[group_reduced_[g]] = 1;
+    const model::ElementMask* mask = nullptr;
+    const int ri = plan.group_reduced[g];
+    if (ri >= 0) {
+      Reduced& r = plan.reduced[ri];
+      mask = &r.mask;
+      if (!plan.base_done[ri]) {
+        finite = sys.rhs_masked(*mask, part_, t, y, r.f_base.data()) && finite;
+        plan.base_done[ri] = 1;
       }
       base = r.f_base.data();
     }
     // Perturb every column of the group at once, evaluate, and scatter the differences.
     for (int j : cols) y_work_[j] = y[j] + sqrt_eps * std::max(std::abs(y[j]), 1.0);
-    finite = (variant ? sys.rhs_of(*variant, part_, t, y_work_.data(), f_work_.data())
+    finite = (mask ? sys.rhs_masked(*mask, part_, t, y_work_.data(), f_work_.data())
                       : sys.rhs(part_, t, y_work_.data(), f_work_.data())) && finite;
     for (int j : cols) {
       const double h = y_work_[j] - y[j];
@@ -281,11 +347,11 @@ bool ColouredJacobian::evaluate(OdeSystem& sys, double t, const double* y, const
       y_work_[j] = y[j];
     }
   }
-  return evaluate_part_pairs(sys, t, y, f0, values) && finite;
+  return evaluate_part_pairs(plan, sys, t, y, f0, values) && finite;
 }
 
-bool ColouredJacobian::evaluate_part_pairs(OdeSystem& sys, double t, const double* y, const double* f0,
-                                           double* values) {
+bool ColouredJacobian::evaluate_part_pairs(const Plan& plan, OdeSystem& sys, double t, const double* y,
+                                           const double* f0, double* values) {
   if (pairs_.empty() || !internal_columns_) return true;
   // Which pairs touch at y: inactive ones have the closed-form column of a relaxing bristle
   // (dz/dt = -beta z, no force); active ones are differenced, pairs without a common body together.
@@ -295,6 +361,7 @@ bool ColouredJacobian::evaluate_part_pairs(OdeSystem& sys, double t, const doubl
   std::vector<int>* group = nullptr;
   for (size_t p = 0; p < pairs_.size(); ++p) {
     const PairColumns& pc = pairs_[p];
+    if (!plan.pair_refreshed[p]) continue;
     if (results[pc.index].points_in_contact > 0) {
       group = nullptr;
       for (auto& g : active_groups_) {
@@ -331,6 +398,39 @@ bool ColouredJacobian::evaluate_part_pairs(OdeSystem& sys, double t, const doubl
       }
     }
   return finite;
+}
+
+}  // namespace quakerail::solve
+
+namespace quakerail::solve {
+
+void ColouredJacobian::mode_signatures(const model::Modes& modes, const model::Workspace& ws,
+                                       std::vector<std::uint64_t>& out) const {
+  const Model& m = model_;
+  out.assign(n_blocks_, 1469598103934665603ull);  // FNV-1a offset basis
+  auto mix = [&](int body, std::uint64_t value) {
+    std::uint64_t& h = out[m.bodies[body].block];
+    h = (h ^ (value + 1)) * 1099511628211ull;
+  };
+  auto mix2 = [&](int a, int b, std::uint64_t value) {
+    mix(a, value);
+    if (m.bodies[b].block != m.bodies[a].block) mix(b, value);
+  };
+  for (size_t i = 0; i < m.multilinear_springs.size(); ++i)
+    mix2(m.multilinear_springs[i].stroke.a.body, m.multilinear_springs[i].stroke.b.body, modes.ml_segment[i]);
+  for (size_t i = 0; i < m.windowed_dampers.size(); ++i)
+    mix2(m.windowed_dampers[i].stroke.a.body, m.windowed_dampers[i].stroke.b.body, modes.wd_active[i]);
+  for (size_t i = 0; i < m.couplers.size(); ++i)
+    mix2(m.couplers[i].body_1, m.couplers[i].body_2, 16u * modes.cp_segment[2 * i] + modes.cp_segment[2 * i + 1]);
+  for (size_t i = 0; i < m.spring_dampers.size(); ++i)
+    if (m.spring_dampers[i].breakable()) mix2(m.spring_dampers[i].a.body, m.spring_dampers[i].b.body, modes.sd_broken[i]);
+  for (size_t i = 0; i < m.deck_sdofs.size(); ++i) mix(m.deck_sdofs[i].body, static_cast<std::uint64_t>(modes.hy_state[i].branch));
+  // Contacts: per zone whether it touches, is in flange contact, slides.
+  for (size_t k = 0; k < m.wheel_contacts.size(); ++k)
+    for (const auto& z : ws.wc_result[k].zone)
+      mix(m.wheel_contacts[k].wheelset, (z.strips_in_contact > 0) + 2u * z.flange_contact + 4u * (z.sliding > 0));
+  for (size_t k = 0; k < m.part_contacts.size(); ++k)
+    if (ws.pc_result[k].points_in_contact > 0) mix2(m.part_contacts[k].vehicle.body, m.part_contacts[k].track.body, k);
 }
 
 }  // namespace quakerail::solve

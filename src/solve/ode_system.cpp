@@ -41,10 +41,10 @@ bool OdeSystem::rhs(model::Part part, double t, const double* y, double* ydot) {
   return true;
 }
 
-bool OdeSystem::rhs_of(const model::Model& variant, model::Part part, double t, const double* y,
-                       double* ydot) {
+bool OdeSystem::rhs_masked(const model::ElementMask& mask, model::Part part, double t, const double* y,
+                           double* ydot) {
   (part == model::Part::All ? n_all_ : part == model::Part::Implicit ? n_imp_ : n_exp_)++;
-  model::rhs(variant, modes_, part, t, y, ydot, ws_);
+  model::rhs(model_, modes_, part, t, y, ydot, ws_, &mask);
   for (int i = 0; i < size(); ++i)
     if (!std::isfinite(ydot[i])) {
       non_finite_state_ = i;

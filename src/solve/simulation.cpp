@@ -34,6 +34,8 @@ static void add_stats(SolverStats& a, const SolverStats& b) {
   a.rhs_explicit += b.rhs_explicit;
   a.rhs_implicit += b.rhs_implicit;
   a.jacobian_evals += b.jacobian_evals;
+  a.partial_jacobian_evals += b.partial_jacobian_evals;
+  a.jacobian_blocks_refreshed += b.jacobian_blocks_refreshed;
   a.linear_setups += b.linear_setups;
   a.nonlinear_iters += b.nonlinear_iters;
   a.restarts += b.restarts;

@@ -31,3 +31,6 @@ target_include_directories(test_countermeasures PRIVATE ${PROJECT_SOURCE_DIR}/te
 # The responding viaduct (issue 19): a stiff viaduct gives the prescribed run, the deck without
 # interaction is the SDOF alone, bad keys are reported with file:line.
 quakerail_add_test(test_viaduct_response SOURCES test_viaduct_response.cpp ${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cpp LIBS quakerail_io quakerail_railway quakerail_solve)
+
+# Partial Jacobian refresh by car (issue 17): equal to a fresh Jacobian where it refreshes, cheaper.
+quakerail_add_test(test_partial_jacobian SOURCES test_partial_jacobian.cpp LIBS quakerail_io quakerail_solve)

@@ -25,6 +25,13 @@ struct CouplerState {
   bool converged = true;
 };
 
+/// Elements kept in an evaluation (1) or skipped (0), per element of each kind (part contacts per
+/// body pair, Model::part_body_pairs: all pairs of two bodies or none): the Jacobian's reduced
+/// evaluations (solve::ColouredJacobian) leave out what none of their columns touches.
+struct ElementMask {
+  std::vector<char> spring_dampers, multilinear_springs, windowed_dampers, couplers, wheel_contacts, part_body_pairs;
+};
+
 /// Scratch memory for one evaluation thread; one Model can serve many Workspaces.
 struct Workspace {
   explicit Workspace(const Model& model);
@@ -63,6 +70,9 @@ struct Workspace {
     bool idle = false;
   };
   std::vector<PartGroup> pc_group;
+  // Set only during a reduced evaluation (rhs with a mask): the elements it skips.
+  const ElementMask* mask = nullptr;
+  bool kept(const std::vector<char> ElementMask::*kind, size_t k) const { return !mask || (mask->*kind)[k]; }
 };
 
 /// Pose and velocity of every body at time t from the state (fills R_WB, p_W, v_W, w_B, w_W).
@@ -99,8 +109,9 @@ void apply_wheel_contacts(const Model& model, Part part, const double* y, double
 void apply_part_contacts(const Model& model, Part part, const double* y, double* ydot, Workspace& ws);
 
 /// dy/dt for the selected part: ydot must have model.n_state() entries; every entry is written.
+/// With a mask, the masked-out elements are skipped (as if they were in no part).
 void rhs(const Model& model, const Modes& modes, Part part, double t, const double* y,
-         double* ydot, Workspace& ws);
+         double* ydot, Workspace& ws, const ElementMask* mask = nullptr);
 
 /// dq/dt = map(q) v only (the kinematic rows of the RHS) for the state y; writes the q block.
 void kinematic_rates(const Model& model, const double* y, double* qdot);

@@ -80,6 +80,8 @@ struct Body {
   Vec3 velocity0_W = Vec3::Zero();           // initial CG velocity [m/s] (used without equilibrium)
   Vec3 angular_velocity0_B = Vec3::Zero();   // initial angular velocity, body axes [rad/s]
   int motion = -1;                           // index into Model::motions (prescribed bodies)
+  int block = 0;                             // Jacobian block (one car of a train with its track):
+                                             // blocks whose modes did not change keep their columns
   VisualMesh visual;                         // shape for animation; empty = box of equal inertia
   // Filled by compile().
   Mat3 inertia_inv_B = Mat3::Zero();         // [1/(kg m^2)]

@@ -34,6 +34,10 @@ struct SolverOptions {
   // at nearly the same point (same step start, smaller stage times): keep the one just evaluated,
   // once per step (a second failure gets a new one).
   bool jacobian_reuse_on_retry = true;
+  // A new Jacobian rewrites only the columns of the blocks (cars of a train, Body::block) whose
+  // discrete modes or contact regimes changed since their last refresh, or that are older than
+  // jacobian_max_age_steps, and of the bodies joined to them (docs/solvers.md).
+  bool jacobian_partial_refresh = true;
   // Error-test failures allowed in one step before the run fails (ARKODE's default is 7). A train
   // at rest has its coupler buffers at their kink (zero stroke); there 7 step reductions after a
   // mode switch were not always enough (5-mm runs of cases/studies/fig13_three_car.yaml failed).
@@ -58,6 +62,8 @@ struct SolverStats {
   long rhs_explicit = 0;        // fe evaluations (explicit part)
   long rhs_implicit = 0;        // fi evaluations (implicit part), incl. those for Jacobians
   long jacobian_evals = 0;
+  long partial_jacobian_evals = 0;     // of those, partial refreshes (jacobian_partial_refresh)
+  long jacobian_blocks_refreshed = 0;  // blocks rewritten by the partial refreshes
   long linear_setups = 0;
   long nonlinear_iters = 0;
   long roots = 0;               // events handled
@@ -82,9 +88,9 @@ class OdeSystem {
   int n_roots() const { return model_.n_roots; }
   /// dy/dt of a part; returns false if the result is not finite.
   bool rhs(model::Part part, double t, const double* y, double* ydot);
-  /// The same with a variant of the model (same layout, modes and workspace: e.g. a copy with
-  /// some elements moved out of `part`); counted as an evaluation of `part`.
-  bool rhs_of(const model::Model& variant, model::Part part, double t, const double* y, double* ydot);
+  /// The same with the masked-out elements skipped (model::ElementMask); counted as an
+  /// evaluation of `part`.
+  bool rhs_masked(const model::ElementMask& mask, model::Part part, double t, const double* y, double* ydot);
   bool roots(double t, const double* y, double* g);
   long rhs_count(model::Part part) const;
   /// Which state's rate was non-finite in the last failed evaluation (empty if none).
