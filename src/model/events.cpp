@@ -210,8 +210,8 @@ static void settle_bearing_modes(const Model& m, Modes& modes, Workspace& ws) {
   }
 }
 
-std::vector<EventRecord> settle_coupler_modes(const Model& m, Modes& modes, double t, const double* y,
-                                              Workspace& ws) {
+std::vector<EventRecord> settle_modes_after_events(const Model& m, Modes& modes, double t, const double* y,
+                                                   Workspace& ws) {
   std::vector<EventRecord> switched;
   if (!m.spring_dampers.empty()) {
     compute_kinematics(m, modes, t, y, ws);

@@ -119,7 +119,7 @@ RunResult simulate(const model::Model& model, const SolverOptions& solver, const
           if (observer) observer->event(ev);
           record_derailment(res, ev);
         }
-        for (const model::EventRecord& ev : model::settle_coupler_modes(model, sys.modes(), t, y.data(), settle_ws)) {
+        for (const model::EventRecord& ev : model::settle_modes_after_events(model, sys.modes(), t, y.data(), settle_ws)) {
           res.events.push_back(ev);
           if (observer) observer->event(ev);
         }

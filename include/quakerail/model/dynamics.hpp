@@ -170,8 +170,8 @@ EventRecord apply_root(const Model& model, Modes& modes, int root, int direction
 /// every buffer whose stroke at (t, y) lies outside its segment (beyond the switch hysteresis)
 /// to the segment of its stroke, repeated until consistent; returns one record per switch. Also
 /// sets the bearing of a spring broken at this event as lifted if it is not compressed at (t, y).
-std::vector<EventRecord> settle_coupler_modes(const Model& model, Modes& modes, double t, const double* y,
-                                              Workspace& ws);
+std::vector<EventRecord> settle_modes_after_events(const Model& model, Modes& modes, double t, const double* y,
+                                                   Workspace& ws);
 
 /// Solves buffer strokes and bar force of coupler k for the current kinematics (ws) and modes.
 CouplerState solve_coupler(const Model& model, const Modes& modes, int k, const Workspace& ws);
