@@ -4,7 +4,7 @@
 # three_car_car1_only_0p5Hz_520mm.yaml); every section moves by five periods of a 1 Hz, 150 mm
 # lateral sine (peak 5.9 m/s^2), then rests to 10 s. The paper finds the in-phase limit close to
 # the single car's; with identical motion of all cars the inter-car members carry little force.
-# quakerail gives (rtol 1e-4, reference car, 2026-12-18): no derailment; wheel lift up to 104 mm,
+# quakerail gives (rtol 1e-4, reference car, 2026-12-23): no derailment; wheel lift up to 106 mm,
 # |dy_rel| up to 13 mm, carbody roll up to 0.16 rad.
 case:
   name: three_car_in_phase_1Hz
