@@ -30,6 +30,9 @@ seed() {  # seed TARGET PREFIX_BYTE FILE
 }
 for t in "${targets[@]}"; do mkdir -p "$work/$t" "build-fuzz/artifacts/$t"; done
 cp cases/*.yaml "$work/fuzz_case_file/" 2>/dev/null || true
+# Not the sixteen-car case: building its 256 bodies under the fuzzer's instrumentation takes longer
+# than the per-input timeout, and its keys are the three-car cases'.
+rm -f "$work/fuzz_case_file/sixteen_car_in_phase_1Hz.yaml"
 cp fuzz/seeds/overrides/* "$work/fuzz_case_overrides/" 2>/dev/null || true
 # Reference data: cases/data and, where it is checked out beside the repository, ../shared/reference.
 refs=(cases/data)
