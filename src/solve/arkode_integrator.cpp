@@ -238,6 +238,7 @@ bool ArkodeIntegrator::refresh_jacobian(long step, double t, const double* y, co
   const int nb = J.n_blocks();
   step = total_.steps + (step >= base_.steps ? step - base_.steps : step);  // across restarts
   const int n = sys_.size();
+  const std::vector<int>& block_of = J.state_blocks();
   auto full = [&] {
     block_signature_ = signature_now_;
     block_step_.assign(nb, step);
@@ -261,7 +262,6 @@ bool ArkodeIntegrator::refresh_jacobian(long step, double t, const double* y, co
     // error weights, so in units of the tolerance), those within a factor 4 of the largest.
     ARKStepGetErrWeights(mem_, weights_);
     const double* w = N_VGetArrayPointer(weights_);
-    const auto& block_of = J.state_blocks();
     moved_.assign(nb, 0.0);
     for (int i = 0; i < n; ++i)
       moved_[block_of[i]] = std::max(moved_[block_of[i]], std::abs(y[i] - y_refreshed_[i]) * w[i]);
@@ -277,7 +277,6 @@ bool ArkodeIntegrator::refresh_jacobian(long step, double t, const double* y, co
       block_signature_[b] = signature_now_[b];
       block_step_[b] = step;
     }
-  const auto& block_of = J.state_blocks();
   for (int i = 0; i < n; ++i)
     if (refresh_[block_of[i]]) y_refreshed_[i] = y[i];
   partial_step_ = step;

@@ -164,12 +164,6 @@ ColouredJacobian::ColouredJacobian(const Model& m, Part part, bool reduce_wheels
     if (column_body_[j] >= 0) state_block_[j] = m.bodies[column_body_[j]].block;
   for (const auto& c : m.part_contacts)
     for (int l = 0; l < 2; ++l) state_block_[c.z_offset + l] = m.bodies[c.vehicle.body].block;
-  // Part pairs join their two bodies too (their bristle columns reach both).
-  for (const auto& pc : pairs_)
-    for (int a : pc.bodies)
-      for (int b : pc.bodies)
-        if (std::find(body_neighbours_[a].begin(), body_neighbours_[a].end(), b) == body_neighbours_[a].end())
-          body_neighbours_[a].push_back(b);
   full_ = std::make_unique<Plan>(build_plan(std::vector<char>(m.bodies.size(), 1)));
   long n_sel = 0;
   for (const auto& c : m.wheel_contacts) n_sel += selected(part_, c.implicit);

@@ -15,13 +15,6 @@ namespace {
 
 const std::string kCase = std::string(QUAKERAIL_SOURCE_DIR) + "/cases/three_car_car1_only_0p5Hz_520mm.yaml";
 
-int body_index(const model::Model& m, const std::string& name) {
-  for (size_t i = 0; i < m.bodies.size(); ++i)
-    if (m.bodies[i].name == name) return static_cast<int>(i);
-  ADD_FAILURE() << "no body " << name;
-  return 0;
-}
-
 }  // namespace
 
 TEST(PartialJacobian, CarsAreBlocksWithTheirTrack) {
@@ -50,8 +43,8 @@ TEST(PartialJacobian, RefreshedCarEqualsAFreshJacobianAndCostsLess) {
   // Car 1 moves: its carbody and leading wheelset shift and roll (wheels and springs at other
   // working points), cars 2 and 3 stay where they were.
   std::vector<double> y1 = y0;
-  const auto& carbody = m.bodies[body_index(m, "car1.carbody")];
-  const auto& wheelset = m.bodies[body_index(m, "car1.wheelset1")];
+  const auto& carbody = m.bodies[m.body_index("car1.carbody")];
+  const auto& wheelset = m.bodies[m.body_index("car1.wheelset1")];
   y1[carbody.q_offset + 1] += 0.02;
   y1[carbody.q_offset + 3] += 0.01;
   y1[carbody.v_offset + 1] += 0.1;
