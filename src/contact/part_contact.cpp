@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
+#include <vector>
 
 #include "quakerail/contact/part_contact.hpp"
 
@@ -14,6 +16,13 @@ namespace {
 double box_distance(const Vec3& p, const Vec3& lo, const Vec3& hi) {
   const Vec3 d = (lo - p).cwiseMax(p - hi).cwiseMax(0.0);
   return d.norm();
+}
+
+// Largest per-axis distance of p outside the box [lo, hi] (0 inside) [m]: a lower bound of
+// track_part_distance outside the box, whose value there is the largest of the section distance
+// and the distances beyond the end faces.
+double box_axis_distance(const Vec3& p, const Vec3& lo, const Vec3& hi) {
+  return (lo - p).cwiseMax(p - hi).cwiseMax(0.0).maxCoeff();
 }
 
 // Does a strip-covered point at height z ignore this part?
@@ -148,11 +157,29 @@ void evaluate_part_pair(const VehiclePart& v, const TrackPart& t, const PartLaw&
 }
 
 double part_clearance(const VehiclePart& v, const TrackPart& t, const Pose& X) {
+  // Runs of points in the order of their spheres' lower bounds; a run whose bound is not below
+  // the smallest distance found so far cannot hold a nearer point (exact, not an estimate). The
+  // per-axis distance to the part's box bounds the distance to the part only outside the box.
+  constexpr double kNoBound = -std::numeric_limits<double>::infinity();
+  const int n = static_cast<int>(v.points.size());
+  const int runs = static_cast<int>(v.cluster_centre.size());
+  std::vector<std::pair<double, int>> order(runs);
+  for (int k = 0; k < runs; ++k) {
+    const Vec3 C = X.R * v.cluster_centre[k] + X.p;
+    const double bound = box_axis_distance(C, t.box_min, t.box_max) - v.cluster_radius[k];
+    order[k] = {bound > 0.0 ? bound : kNoBound, k};
+  }
+  std::sort(order.begin(), order.end());
   double best = std::numeric_limits<double>::infinity();
-  for (int i = 0; i < static_cast<int>(v.points.size()); ++i) {
-    const Vec3 P = X.R * v.points[i] + X.p;
-    if (covered_here(v, t, i, P.z())) continue;
-    best = std::min(best, track_part_distance(t, P).distance);
+  for (const auto& [bound, k] : order) {
+    if (bound >= best) break;
+    for (int i = k * VehiclePart::kClusterSize; i < std::min(n, (k + 1) * VehiclePart::kClusterSize); ++i) {
+      const Vec3 P = X.R * v.points[i] + X.p;
+      if (covered_here(v, t, i, P.z())) continue;
+      const double point_bound = box_axis_distance(P, t.box_min, t.box_max);
+      if (point_bound > 0.0 && point_bound >= best) continue;
+      best = std::min(best, track_part_distance(t, P).distance);
+    }
   }
   return best;
 }

@@ -188,7 +188,7 @@ nlohmann::json run_summary(const Case& c, const solve::RunResult& r, const std::
     j["solver"]["stable_step_min_s"] = r.stats.stable_step_min_s;
     j["solver"]["stable_step_estimates"] = r.stats.stable_step_estimates;
   }
-  if (eq) j["equilibrium"] = {{"converged", eq->converged}, {"iterations", eq->iterations}, {"residual_N", eq->residual_N}};
+  if (eq) j["equilibrium"] = {{"converged", eq->converged}, {"iterations", eq->iterations}, {"jacobians", eq->jacobians}, {"residual_N", eq->residual_N}};
   nlohmann::json events = nlohmann::json::array();
   for (const auto& e : r.events) events.push_back({{"t_s", e.t_s}, {"element", e.element}, {"what", e.what}});
   j["events"] = events;

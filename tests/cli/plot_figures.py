@@ -7,6 +7,7 @@ Usage: /usr/bin/python3 plot_figures.py QUAKERAIL RAILWAY_RUN_DIR GENERIC_RUN_DI
 import glob
 import json
 import os
+import re
 import shutil
 import struct
 import subprocess
@@ -86,12 +87,16 @@ finally:
 plot(railway, "--channels", "car1.wheelset1.left.Y_Q,car1.wheelset2.*.Q_N", "--formats", "svg,pdf")
 assert figures(railway, "svg") == ["channels"] and figures(railway, "pdf") == ["channels"], figures(railway, "svg")
 ch = svg(railway, "channels")
+assert re.search(r"derailed 0\.\d+ s \(car1\.wheelset\d\.right\)", ch), "the derailment is not marked"
+# The mark names the first wheel over the criterion (the four right wheels cross it within a few
+# microseconds here, so which one is rounding): channel names are checked without it.
+ch = re.sub(r"derailed [0-9.]+ s \([^)]*\)", "", ch)
 for text in ("car1.wheelset1.left", "car1.wheelset2.left", "car1.wheelset2.right", "derailment coefficient Y/Q", "Y/Q [–]"):
     assert text in ch, f"channels.svg lacks '{text}'"
 for text in ("car1.wheelset1.right", "car1.wheelset3", "wheel unloading ratio"):
     assert text not in ch, f"channels.svg has '{text}', which --channels did not ask for"
 plot(railway, "--channels", r"re:^car1\.wheelset4\.right\.(Y|Q)_N$", "--formats", "svg")
-ch = svg(railway, "channels")
+ch = re.sub(r"derailed [0-9.]+ s \([^)]*\)", "", svg(railway, "channels"))
 assert "Q [kN]" in ch and "lateral wheel force Y" in ch and "wheelset3" not in ch
 
 # --groups: one figure per channel group.

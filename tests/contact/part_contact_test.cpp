@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <stdexcept>
 
 #include "allocation_counter.hpp"
@@ -190,4 +191,30 @@ TEST(CrossSection, EdgeRunsGiveTheBruteForceDistanceOnConcaveSections) {
     }
     EXPECT_GT(inside, 0);
   }
+}
+
+TEST(PartPair, ClearanceEqualsTheBruteForceMinimumOverThePoints) {
+  // A concave L-shaped guard along X and a box at poses far, near, touching and overlapping: the
+  // pruned search (runs ordered by their spheres' box bounds) must give the exact point minimum.
+  TrackPartSpec s;
+  s.name = "guard";
+  s.section = make_cross_section({{0.50, 0.0}, {0.62, 0.0}, {0.62, 0.194}, {0.59, 0.194}, {0.59, 0.02}, {0.50, 0.02}});
+  s.from_m = -1.0;
+  s.to_m = 1.0;
+  const auto guard = compile_track_part(s);
+  const VehiclePart box = box_part("box", "steel", Vec3::Zero(), Vec3(0.3, 0.2, 0.1), 0.02);
+  int overlapping = 0;
+  for (int k = 0; k < 60; ++k) {
+    Pose X;
+    const double a = 0.11 * k;
+    X.R = (Eigen::AngleAxisd(0.3 * std::sin(a), Vec3::UnitX()) * Eigen::AngleAxisd(0.2 * std::cos(1.7 * a), Vec3::UnitZ()))
+              .toRotationMatrix();
+    X.p = Vec3(0.9 * std::sin(0.7 * a), 0.35 + 0.4 * std::cos(a), 0.12 + 0.25 * std::sin(1.3 * a));
+    double brute = std::numeric_limits<double>::infinity();
+    for (const Vec3& p : box.points) brute = std::min(brute, track_part_distance(*guard, X.R * p + X.p).distance);
+    ASSERT_EQ(part_clearance(box, *guard, X), brute) << "pose " << k;
+    overlapping += brute < 0.0;
+  }
+  EXPECT_GT(overlapping, 3);
+  EXPECT_LT(overlapping, 57);
 }

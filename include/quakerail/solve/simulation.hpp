@@ -74,6 +74,7 @@ RunResult simulate(const model::Model& model, const SolverOptions& solver, const
 struct EquilibriumResult {
   bool converged = false;
   int iterations = 0;
+  int jacobians = 0;       // Jacobians evaluated and factorised
   double residual_N = 0;   // largest unbalanced generalized force [N or N m]
   std::string message;
 };
