@@ -164,7 +164,7 @@ void rhs(const Model& m, const Modes& modes, Part part, double t, const double* 
 
   for (size_t i = 0; i < m.bodies.size(); ++i) {
     const Body& b = m.bodies[i];
-    if (b.q_offset < 0 || b.kind == BodyKind::Deck) continue;
+    if (b.q_offset < 0 || b.kind == BodyKind::Deck || !ws.body_kept(i)) continue;
     const double* q = y + b.q_offset;
     const double* v = y + b.v_offset;
     double* qdot = ydot + b.q_offset;
@@ -174,7 +174,8 @@ void rhs(const Model& m, const Modes& modes, Part part, double t, const double* 
     else
       wheelset_equations(b, ws, i, kin, grav, gyro, m.gravity_W, q, v, qdot, vdot);
   }
-  for (const DeckSdof& d : m.deck_sdofs) deck_equations(m, d, modes, t, ws, kin, grav, in_part(d.implicit), y, ydot);
+  for (const DeckSdof& d : m.deck_sdofs)
+    if (ws.body_kept(d.body)) deck_equations(m, d, modes, t, ws, kin, grav, in_part(d.implicit), y, ydot);
 }
 
 }  // namespace quakerail::model

@@ -8,6 +8,7 @@ namespace quakerail::model {
 
 void compute_kinematics(const Model& m, const Modes& modes, double t, const double* y, Workspace& ws) {
   for (size_t i = 0; i < m.bodies.size(); ++i) {
+    if (!ws.body_kept(i)) continue;
     const Body& b = m.bodies[i];
     switch (b.kind) {
       case BodyKind::Prescribed: {

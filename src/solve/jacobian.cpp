@@ -219,6 +219,7 @@ ColouredJacobian::Plan ColouredJacobian::build_plan(const std::vector<char>& bod
   }
   std::vector<std::vector<char>> sets;       // distinct touched-wheel sets
   std::vector<std::vector<char>> perturbed;  // per set: bodies perturbed by one of its groups
+  std::vector<std::vector<char>> owners;     // per set: bodies owning a perturbed column (bristles too)
   plan.wheel_evaluations = n_sel;  // f0
   for (int g = 0; g < n_groups; ++g) {
     if (plan.columns[g].empty()) continue;
@@ -242,10 +243,13 @@ ColouredJacobian::Plan ColouredJacobian::build_plan(const std::vector<char>& bod
       plan.group_reduced[g] = static_cast<int>(sets.size());
       sets.push_back(set);
       perturbed.emplace_back(m.bodies.size(), 0);
+      owners.emplace_back(m.bodies.size(), 0);
       plan.wheel_evaluations += count;  // the reduced base evaluation
     }
-    for (int j : plan.columns[g])
+    for (int j : plan.columns[g]) {
       if (body_of_column[j] >= 0) perturbed[plan.group_reduced[g]][body_of_column[j]] = 1;
+      if (column_body_[j] >= 0) owners[plan.group_reduced[g]][column_body_[j]] = 1;
+    }
     plan.wheel_evaluations += count;
   }
   for (size_t r_i = 0; r_i < sets.size(); ++r_i) {
@@ -267,6 +271,36 @@ ColouredJacobian::Plan ColouredJacobian::build_plan(const std::vector<char>& bod
       k.windowed_dampers.push_back(touched({e.stroke.a.body, e.stroke.b.body, e.stroke.frame_body}));
     for (const auto& e : m.couplers) k.couplers.push_back(touched({e.body_1, e.body_2}));
     for (const auto& bp : m.part_body_pairs) k.part_body_pairs.push_back(touched({bp[0], bp[1]}));
+    // Bodies to evaluate: the owners of the perturbed columns and their neighbours (the rows
+    // read) and every body a kept element reads; the train's other cars are skipped.
+    k.bodies.assign(m.bodies.size(), 0);
+    auto keep = [&](std::initializer_list<int> bodies) {
+      for (int b : bodies) k.bodies[b] = 1;
+    };
+    for (size_t b = 0; b < m.bodies.size(); ++b)
+      if (owners[r_i][b])
+        for (int nb : body_neighbours_[b]) k.bodies[nb] = 1;
+    for (size_t e = 0; e < m.wheel_contacts.size(); ++e)
+      if (k.wheel_contacts[e]) {
+        keep({m.wheel_contacts[e].wheelset});
+        for (const auto& f : m.wheel_contacts[e].targets) keep({f.body});
+      }
+    for (size_t e = 0; e < m.spring_dampers.size(); ++e)
+      if (k.spring_dampers[e]) keep({m.spring_dampers[e].a.body, m.spring_dampers[e].b.body, m.spring_dampers[e].frame_body});
+    for (size_t e = 0; e < m.multilinear_springs.size(); ++e)
+      if (k.multilinear_springs[e]) {
+        const auto& s = m.multilinear_springs[e].stroke;
+        keep({s.a.body, s.b.body, s.frame_body});
+      }
+    for (size_t e = 0; e < m.windowed_dampers.size(); ++e)
+      if (k.windowed_dampers[e]) {
+        const auto& s = m.windowed_dampers[e].stroke;
+        keep({s.a.body, s.b.body, s.frame_body});
+      }
+    for (size_t e = 0; e < m.couplers.size(); ++e)
+      if (k.couplers[e]) keep({m.couplers[e].body_1, m.couplers[e].body_2});
+    for (size_t e = 0; e < m.part_body_pairs.size(); ++e)
+      if (k.part_body_pairs[e]) keep({m.part_body_pairs[e][0], m.part_body_pairs[e][1]});
     r.f_base.assign(n, 0.0);
     plan.reduced.push_back(std::move(r));
   }

@@ -80,3 +80,43 @@ TEST(PartialJacobian, RefreshedCarEqualsAFreshJacobianAndCostsLess) {
   EXPECT_LT(J.last_wheel_evaluations(), 0.5 * J.wheel_evaluations());
   EXPECT_LE(partial_evals, full_evals);
 }
+
+TEST(PartialJacobian, ReducedEvaluationsEqualTheWholeModelsDifferences) {
+  // Column groups evaluated with element and body masks (only the perturbed car's bodies and what
+  // their elements read) against every group evaluating the whole three-car model, at a state
+  // where the wheels of car 1 are in contact at other working points. Entries relative to their
+  // row's largest (the finite differences themselves carry ~1e-8 of it).
+  const io::Case c = io::load_case(kCase);
+  const model::Model& m = c.model;
+  std::vector<double> y = model::reference_state(m);
+  ASSERT_TRUE(solve::solve_static_equilibrium(m, 0.0, y).converged);
+  const auto& carbody = m.bodies[m.body_index("car1.carbody")];
+  const auto& wheelset = m.bodies[m.body_index("car1.wheelset1")];
+  y[carbody.q_offset + 1] += 0.02;
+  y[carbody.v_offset + 1] += 0.1;
+  y[wheelset.q_offset + 1] += 0.004;
+  for (int i = m.nq + m.nv; i < m.n_state(); ++i) y[i] = 1e-6 * std::sin(1.3 * i);  // bristles deflected
+  solve::OdeSystem sys(m);
+  solve::ColouredJacobian reduced(m, model::Part::Implicit, /*reduce_wheels=*/true);
+  solve::ColouredJacobian whole(m, model::Part::Implicit, /*reduce_wheels=*/false);
+  const auto& p = reduced.pattern();
+  ASSERT_EQ(p.col, whole.pattern().col);
+  std::vector<double> f(m.n_state()), a(p.nnz()), b(p.nnz());
+  ASSERT_TRUE(sys.rhs(model::Part::Implicit, 0.0, y.data(), f.data()));
+  ASSERT_TRUE(reduced.evaluate(sys, 0.0, y.data(), f.data(), a.data()));
+  ASSERT_TRUE(whole.evaluate(sys, 0.0, y.data(), f.data(), b.data()));
+  double worst = 0;
+  long nonzero = 0;
+  for (int r = 0; r < p.n; ++r) {
+    double row_max = 0;
+    for (long k = p.row_ptr[r]; k < p.row_ptr[r + 1]; ++k) row_max = std::max(row_max, std::abs(b[k]));
+    if (row_max == 0) continue;
+    for (long k = p.row_ptr[r]; k < p.row_ptr[r + 1]; ++k) {
+      worst = std::max(worst, std::abs(a[k] - b[k]) / row_max);
+      nonzero += b[k] != 0.0;
+    }
+  }
+  EXPECT_LT(worst, 1e-6);
+  EXPECT_GT(nonzero, p.nnz() / 4);
+  EXPECT_LT(reduced.wheel_evaluations(), 0.5 * whole.wheel_evaluations());
+}

@@ -30,6 +30,9 @@ struct CouplerState {
 /// evaluations (solve::ColouredJacobian) leave out what none of their columns touches.
 struct ElementMask {
   std::vector<char> spring_dampers, multilinear_springs, windowed_dampers, couplers, wheel_contacts, part_body_pairs;
+  // Bodies whose kinematics and equations of motion are evaluated (empty: all). Must hold every
+  // body a kept element reads; the rows of the others are left as they were.
+  std::vector<char> bodies;
 };
 
 /// Scratch memory for one evaluation thread; one Model can serve many Workspaces.
@@ -73,6 +76,7 @@ struct Workspace {
   // Set only during a reduced evaluation (rhs with a mask): the elements it skips.
   const ElementMask* mask = nullptr;
   bool kept(const std::vector<char> ElementMask::*kind, size_t k) const { return !mask || (mask->*kind)[k]; }
+  bool body_kept(size_t i) const { return !mask || mask->bodies.empty() || mask->bodies[i]; }
 };
 
 /// Pose and velocity of every body at time t from the state (fills R_WB, p_W, v_W, w_B, w_W).
