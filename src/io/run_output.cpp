@@ -8,6 +8,7 @@
 #include <iterator>
 #include <stdexcept>
 
+#include <fmt/compile.h>
 #include <fmt/format.h>
 
 namespace quakerail::io {
@@ -75,11 +76,12 @@ void TimeseriesWriter::sample(double t, const double* y, const model::Modes& mod
   // Channel values at this instant (one RHS evaluation in the evaluator's own workspace).
   eval_.evaluate(t, y, modes);
   if (csv_) {
-    // fmt's "{:.10g}" is printf's %.10g (what the stream's precision 10 gave), 5x faster.
+    // fmt's "{:.10g}" is printf's %.10g (what the stream's precision 10 gave), 5x faster; the
+    // format is compiled once, not parsed per value.
     line_.clear();
     auto it = std::back_inserter(line_);
-    fmt::format_to(it, "{:.10g}", t);
-    for (double v : eval_.values()) fmt::format_to(it, ",{:.10g}", v);
+    fmt::format_to(it, FMT_COMPILE("{:.10g}"), t);
+    for (double v : eval_.values()) fmt::format_to(it, FMT_COMPILE(",{:.10g}"), v);
     line_ += '\n';
     out_ << line_;
   }

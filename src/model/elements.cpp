@@ -130,16 +130,15 @@ static void apply_spring_damper(const SpringDamper& e, const Modes& modes, size_
 // Lift-off and landing (delta through 0) are events (Modes::sd_broken 1 <-> 2).
 void apply_spring_bearings(const Model& m, const Modes& modes, Part part, const double* y, double* ydot,
                            Workspace& ws) {
-  for (size_t k = 0; k < m.spring_dampers.size(); ++k) {
+  for_each_kept(ws, &ElementMask::spring_dampers, m.spring_dampers.size(), [&](size_t k) {
     const SpringDamper& e = m.spring_dampers[k];
-    if (e.z_offset < 0 || !is_broken(modes, k) || !selected(part, e.implicit) || !ws.kept(&ElementMask::spring_dampers, k))
-      continue;
+    if (e.z_offset < 0 || !is_broken(modes, k) || !selected(part, e.implicit)) return;
     if (modes.sd_broken[k] == 2) {  // lifted off its pad: no force, the bristle relaxes
       ws.sd_force_F[k].setZero();
       const double beta = e.bearing_friction.relaxation_rate;
       ydot[e.z_offset] = -beta * y[e.z_offset];
       ydot[e.z_offset + 1] = -beta * y[e.z_offset + 1];
-      continue;
+      return;
     }
     const SpringDamperKinematics kin = spring_damper_kinematics(e, ws);
     const double delta = bearing_compression_m(e, kin);
@@ -152,7 +151,7 @@ void apply_spring_bearings(const Model& m, const Modes& modes, Part part, const 
     ws.sd_force_F[k] = f_F;
     ydot[e.z_offset] = fr.rate.x();
     ydot[e.z_offset + 1] = fr.rate.y();
-  }
+  });
 }
 
 // Coupler: the bar force T n on carbody 1 at its buffer head, -T n on carbody 2 at its head.
@@ -169,13 +168,13 @@ static void apply_coupler(const Model& m, const Modes& modes, size_t k, Workspac
 }
 
 void apply_elements(const Model& m, const Modes& modes, Part part, Workspace& ws) {
-  for (size_t k = 0; k < m.spring_dampers.size(); ++k) {
+  for_each_kept(ws, &ElementMask::spring_dampers, m.spring_dampers.size(), [&](size_t k) {
     const SpringDamper& e = m.spring_dampers[k];
-    if (selected(part, e.implicit) && ws.kept(&ElementMask::spring_dampers, k)) apply_spring_damper(e, modes, k, ws);
-  }
-  for (size_t k = 0; k < m.multilinear_springs.size(); ++k) {
+    if (selected(part, e.implicit)) apply_spring_damper(e, modes, k, ws);
+  });
+  for_each_kept(ws, &ElementMask::multilinear_springs, m.multilinear_springs.size(), [&](size_t k) {
     const MultilinearSpring& e = m.multilinear_springs[k];
-    if (!selected(part, e.implicit) || !ws.kept(&ElementMask::multilinear_springs, k)) continue;
+    if (!selected(part, e.implicit)) return;
     const int j = modes.ml_segment[k];
     const double s = stroke_value(e.stroke, ws);
     const double c = engaged_damping(e, j, s);
@@ -183,17 +182,18 @@ void apply_elements(const Model& m, const Modes& modes, Part part, Workspace& ws
     apply_stroke_force(e.stroke, f, ws);
     ws.ml_stroke[k] = s;
     ws.ml_force[k] = f;
-  }
-  for (size_t k = 0; k < m.windowed_dampers.size(); ++k) {
+  });
+  for_each_kept(ws, &ElementMask::windowed_dampers, m.windowed_dampers.size(), [&](size_t k) {
     const WindowedDamper& e = m.windowed_dampers[k];
-    if (!selected(part, e.implicit) || !ws.kept(&ElementMask::windowed_dampers, k)) continue;
+    if (!selected(part, e.implicit)) return;
     const double f = modes.wd_active[k] ? e.damping_Ns_per_m * stroke_rate(e.stroke, ws) : 0.0;
     if (f != 0.0) apply_stroke_force(e.stroke, f, ws);
     ws.wd_stroke[k] = stroke_value(e.stroke, ws);
     ws.wd_force[k] = f;
-  }
-  for (size_t k = 0; k < m.couplers.size(); ++k)
-    if (selected(part, m.couplers[k].implicit) && ws.kept(&ElementMask::couplers, k)) apply_coupler(m, modes, k, ws);
+  });
+  for_each_kept(ws, &ElementMask::couplers, m.couplers.size(), [&](size_t k) {
+    if (selected(part, m.couplers[k].implicit)) apply_coupler(m, modes, k, ws);
+  });
 }
 
 }  // namespace quakerail::model

@@ -1,4 +1,5 @@
 // Stage 3 and the top-level right-hand side: Newton-Euler equations of every dynamic body.
+#include <algorithm>
 #include <cmath>
 
 #include <Eigen/LU>
@@ -162,9 +163,9 @@ void rhs(const Model& m, const Modes& modes, Part part, double t, const double* 
   const bool grav = in_part(m.split.gravity_implicit);
   const bool gyro = in_part(m.split.gyroscopic_implicit);
 
-  for (size_t i = 0; i < m.bodies.size(); ++i) {
+  for_each_kept(ws, &ElementMask::bodies, m.bodies.size(), [&](size_t i) {
     const Body& b = m.bodies[i];
-    if (b.q_offset < 0 || b.kind == BodyKind::Deck || !ws.body_kept(i)) continue;
+    if (b.q_offset < 0 || b.kind == BodyKind::Deck) return;
     const double* q = y + b.q_offset;
     const double* v = y + b.v_offset;
     double* qdot = ydot + b.q_offset;
@@ -173,9 +174,10 @@ void rhs(const Model& m, const Modes& modes, Part part, double t, const double* 
       free_body_equations(b, ws, i, kin, grav, gyro, m.gravity_W, q, qdot, vdot);
     else
       wheelset_equations(b, ws, i, kin, grav, gyro, m.gravity_W, q, v, qdot, vdot);
-  }
+  });
   for (const DeckSdof& d : m.deck_sdofs)
-    if (ws.body_kept(d.body)) deck_equations(m, d, modes, t, ws, kin, grav, in_part(d.implicit), y, ydot);
+    if (!ws.mask || std::binary_search(ws.mask->bodies.begin(), ws.mask->bodies.end(), d.body))
+      deck_equations(m, d, modes, t, ws, kin, grav, in_part(d.implicit), y, ydot);
 }
 
 }  // namespace quakerail::model

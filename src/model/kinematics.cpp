@@ -7,8 +7,7 @@
 namespace quakerail::model {
 
 void compute_kinematics(const Model& m, const Modes& modes, double t, const double* y, Workspace& ws) {
-  for (size_t i = 0; i < m.bodies.size(); ++i) {
-    if (!ws.body_kept(i)) continue;
+  for_each_kept(ws, &ElementMask::bodies, m.bodies.size(), [&](size_t i) {
     const Body& b = m.bodies[i];
     switch (b.kind) {
       case BodyKind::Prescribed: {
@@ -52,7 +51,7 @@ void compute_kinematics(const Model& m, const Modes& modes, double t, const doub
       }
     }
     ws.w_W[i] = ws.R_WB[i] * ws.w_B[i];
-  }
+  });
 }
 
 }  // namespace quakerail::model

@@ -8,17 +8,15 @@ void apply_part_contacts(const Model& m, Part part, const double* y, double* ydo
   // Pose of each vehicle body in each track body it has pairs with (shared by those pairs). A body
   // pair is idle as a whole while it has moved less than its slack: the smallest margin of its
   // pairs' own idle tests at `ref`; pose_motion_bound is a metric, so each pair's test then holds.
-  for (size_t g = 0; g < m.part_body_pairs.size(); ++g) {
-    if (!ws.kept(&ElementMask::part_body_pairs, g)) continue;
+  for_each_kept(ws, &ElementMask::part_body_pairs, m.part_body_pairs.size(), [&](size_t g) {
     const int bv = m.part_body_pairs[g][0], bt = m.part_body_pairs[g][1];
     ws.pc_body_pose[g] = {ws.R_WB[bt].transpose() * ws.R_WB[bv], ws.R_WB[bt].transpose() * (ws.p_W[bv] - ws.p_W[bt])};
     Workspace::PartGroup& grp = ws.pc_group[g];
     grp.idle = grp.slack >= 0.0 && contact::pose_motion_bound(ws.pc_body_pose[g], grp.ref, grp.lever) <= grp.slack;
     grp.next_slack = 1e300;
-  }
-  for (size_t k = 0; k < m.part_contacts.size(); ++k) {
+  });
+  for_each_kept(ws, &ElementMask::part_contacts, m.part_contacts.size(), [&](size_t k) {
     const PartContact& c = m.part_contacts[k];
-    if (!ws.kept(&ElementMask::part_body_pairs, c.body_pair)) continue;  // all pairs of two bodies, or none
     Workspace::PartGroup& grp = ws.pc_group[c.body_pair];
     const bool in_part = part == Part::All || (part == Part::Implicit) == c.implicit;
     const double beta = c.law.friction.relaxation_rate;
@@ -27,7 +25,7 @@ void apply_part_contacts(const Model& m, Part part, const double* y, double* ydo
         ydot[c.z_offset] = -beta * y[c.z_offset];
         ydot[c.z_offset + 1] = -beta * y[c.z_offset + 1];
       }
-      continue;
+      return;
     }
     contact::PartPairResult& res = ws.pc_result[k];
     contact::PartPairWorkspace& pw = ws.pc_workspace[k];
@@ -41,7 +39,7 @@ void apply_part_contacts(const Model& m, Part part, const double* y, double* ydo
     };
     if (!in_part) {
       grp.next_slack = std::min(grp.next_slack, margin());
-      continue;
+      return;
     }
     // Idle pair: nothing near at its last query, and no point of the part has moved relative to
     // the track body (so to the track part) by the query's slack since: |dp| + |dR|_2 (|p_V| + r).
@@ -51,7 +49,7 @@ void apply_part_contacts(const Model& m, Part part, const double* y, double* ydo
       res = contact::PartPairResult{};
       ydot[c.z_offset] = -beta * y[c.z_offset];
       ydot[c.z_offset + 1] = -beta * y[c.z_offset + 1];
-      continue;
+      return;
     }
     // Frames P_V and P_T in world.
     const int bv = c.vehicle.body, bt = c.track.body;
@@ -73,7 +71,7 @@ void apply_part_contacts(const Model& m, Part part, const double* y, double* ydo
     grp.next_slack = std::min(grp.next_slack, margin());
     ydot[c.z_offset] = res.bristle_rate.x();
     ydot[c.z_offset + 1] = res.bristle_rate.y();
-    if (res.points_in_contact == 0) continue;
+    if (res.points_in_contact == 0) return;
     // The wrench acts on the vehicle body at P_V's origin, the opposite on the track body there.
     const Vec3 F = R_T * res.wrench.force;
     const Vec3 tau = R_T * res.wrench.torque;
@@ -81,13 +79,13 @@ void apply_part_contacts(const Model& m, Part part, const double* y, double* ydo
     ws.torque_B[bv] += ws.R_WB[bv].transpose() * (tau + (p_V - ws.p_W[bv]).cross(F));
     ws.force_W[bt] -= F;
     ws.torque_B[bt] -= ws.R_WB[bt].transpose() * (tau + (p_V - ws.p_W[bt]).cross(F));
-  }
-  for (size_t g = 0; g < m.part_body_pairs.size(); ++g) {
+  });
+  for_each_kept(ws, &ElementMask::part_body_pairs, m.part_body_pairs.size(), [&](size_t g) {
     Workspace::PartGroup& grp = ws.pc_group[g];
-    if (grp.idle || !ws.kept(&ElementMask::part_body_pairs, g)) continue;
+    if (grp.idle) return;
     grp.slack = grp.next_slack < 1e299 ? grp.next_slack : -1.0;
     grp.ref = ws.pc_body_pose[g];
-  }
+  });
 }
 
 }  // namespace quakerail::model

@@ -5,9 +5,9 @@
 namespace quakerail::model {
 
 void apply_wheel_contacts(const Model& m, Part part, const double* y, double* ydot, Workspace& ws) {
-  for (size_t k = 0; k < m.wheel_contacts.size(); ++k) {
+  for_each_kept(ws, &ElementMask::wheel_contacts, m.wheel_contacts.size(), [&](size_t k) {
     const WheelContact& c = m.wheel_contacts[k];
-    if (!(part == Part::All || (part == Part::Implicit) == c.implicit) || !ws.kept(&ElementMask::wheel_contacts, k)) continue;
+    if (!(part == Part::All || (part == Part::Implicit) == c.implicit)) return;
 
     // Wheel frame W: axes of the wheelset, origin at the wheel's taping-line plane on the axle.
     const int s = c.wheelset;
@@ -47,7 +47,7 @@ void apply_wheel_contacts(const Model& m, Part part, const double* y, double* yd
       ws.torque_B[f.body] -= ws.R_WB[f.body].transpose() * (tau + r_BW.cross(F));
     }
     for (size_t i = 0; i < res.bristle_rate.size(); ++i) ydot[c.z_offset + i] = res.bristle_rate[i];
-  }
+  });
 }
 
 }  // namespace quakerail::model

@@ -260,47 +260,52 @@ ColouredJacobian::Plan ColouredJacobian::build_plan(const std::vector<char>& bod
         if (pb[b]) return true;
       return false;
     };
-    Reduced r;
-    model::ElementMask& k = r.mask;
-    k.wheel_contacts.assign(m.wheel_contacts.size(), 0);
-    for (int w : selected_wheels) k.wheel_contacts[w] = set[w];
-    for (const auto& e : m.spring_dampers) k.spring_dampers.push_back(touched({e.a.body, e.b.body, e.frame_body}));
-    for (const auto& e : m.multilinear_springs)
-      k.multilinear_springs.push_back(touched({e.stroke.a.body, e.stroke.b.body, e.stroke.frame_body}));
-    for (const auto& e : m.windowed_dampers)
-      k.windowed_dampers.push_back(touched({e.stroke.a.body, e.stroke.b.body, e.stroke.frame_body}));
-    for (const auto& e : m.couplers) k.couplers.push_back(touched({e.body_1, e.body_2}));
-    for (const auto& bp : m.part_body_pairs) k.part_body_pairs.push_back(touched({bp[0], bp[1]}));
-    // Bodies to evaluate: the owners of the perturbed columns and their neighbours (the rows
-    // read) and every body a kept element reads; the train's other cars are skipped.
-    k.bodies.assign(m.bodies.size(), 0);
-    auto keep = [&](std::initializer_list<int> bodies) {
-      for (int b : bodies) k.bodies[b] = 1;
-    };
+    // Kept elements: those with a perturbed body (and the wheels of the set). Bodies evaluated:
+    // the owners of the perturbed columns and their neighbours (the rows read) and every body a
+    // kept element reads; the train's other cars are skipped.
+    std::vector<char> body_kept(m.bodies.size(), 0);
     for (size_t b = 0; b < m.bodies.size(); ++b)
       if (owners[r_i][b])
-        for (int nb : body_neighbours_[b]) k.bodies[nb] = 1;
-    for (size_t e = 0; e < m.wheel_contacts.size(); ++e)
-      if (k.wheel_contacts[e]) {
-        keep({m.wheel_contacts[e].wheelset});
-        for (const auto& f : m.wheel_contacts[e].targets) keep({f.body});
-      }
-    for (size_t e = 0; e < m.spring_dampers.size(); ++e)
-      if (k.spring_dampers[e]) keep({m.spring_dampers[e].a.body, m.spring_dampers[e].b.body, m.spring_dampers[e].frame_body});
-    for (size_t e = 0; e < m.multilinear_springs.size(); ++e)
-      if (k.multilinear_springs[e]) {
-        const auto& s = m.multilinear_springs[e].stroke;
-        keep({s.a.body, s.b.body, s.frame_body});
-      }
-    for (size_t e = 0; e < m.windowed_dampers.size(); ++e)
-      if (k.windowed_dampers[e]) {
-        const auto& s = m.windowed_dampers[e].stroke;
-        keep({s.a.body, s.b.body, s.frame_body});
-      }
-    for (size_t e = 0; e < m.couplers.size(); ++e)
-      if (k.couplers[e]) keep({m.couplers[e].body_1, m.couplers[e].body_2});
-    for (size_t e = 0; e < m.part_body_pairs.size(); ++e)
-      if (k.part_body_pairs[e]) keep({m.part_body_pairs[e][0], m.part_body_pairs[e][1]});
+        for (int nb : body_neighbours_[b]) body_kept[nb] = 1;
+    Reduced r;
+    model::ElementMask& k = r.mask;
+    auto keep_if = [&](std::vector<int>& list, size_t e, bool kept, std::initializer_list<int> bodies) {
+      if (!kept) return;
+      list.push_back(static_cast<int>(e));
+      for (int b : bodies) body_kept[b] = 1;
+    };
+    for (size_t e = 0; e < m.wheel_contacts.size(); ++e) {
+      const auto& c = m.wheel_contacts[e];
+      keep_if(k.wheel_contacts, e, set[e] != 0, {c.wheelset});
+      if (set[e])
+        for (const auto& f : c.targets) body_kept[f.body] = 1;
+    }
+    for (size_t e = 0; e < m.spring_dampers.size(); ++e) {
+      const auto& sd = m.spring_dampers[e];
+      keep_if(k.spring_dampers, e, touched({sd.a.body, sd.b.body, sd.frame_body}), {sd.a.body, sd.b.body, sd.frame_body});
+    }
+    for (size_t e = 0; e < m.multilinear_springs.size(); ++e) {
+      const auto& st = m.multilinear_springs[e].stroke;
+      keep_if(k.multilinear_springs, e, touched({st.a.body, st.b.body, st.frame_body}), {st.a.body, st.b.body, st.frame_body});
+    }
+    for (size_t e = 0; e < m.windowed_dampers.size(); ++e) {
+      const auto& st = m.windowed_dampers[e].stroke;
+      keep_if(k.windowed_dampers, e, touched({st.a.body, st.b.body, st.frame_body}), {st.a.body, st.b.body, st.frame_body});
+    }
+    for (size_t e = 0; e < m.couplers.size(); ++e) {
+      const auto& c = m.couplers[e];
+      keep_if(k.couplers, e, touched({c.body_1, c.body_2}), {c.body_1, c.body_2});
+    }
+    std::vector<char> pair_kept(m.part_body_pairs.size(), 0);
+    for (size_t e = 0; e < m.part_body_pairs.size(); ++e) {
+      const auto& bp = m.part_body_pairs[e];
+      pair_kept[e] = touched({bp[0], bp[1]});
+      keep_if(k.part_body_pairs, e, pair_kept[e] != 0, {bp[0], bp[1]});
+    }
+    for (size_t e = 0; e < m.part_contacts.size(); ++e)
+      if (pair_kept[m.part_contacts[e].body_pair]) k.part_contacts.push_back(static_cast<int>(e));
+    for (size_t b = 0; b < m.bodies.size(); ++b)
+      if (body_kept[b]) k.bodies.push_back(static_cast<int>(b));
     r.f_base.assign(n, 0.0);
     plan.reduced.push_back(std::move(r));
   }

@@ -45,11 +45,27 @@ bool OdeSystem::rhs_masked(const model::ElementMask& mask, model::Part part, dou
                            double* ydot) {
   (part == model::Part::All ? n_all_ : part == model::Part::Implicit ? n_imp_ : n_exp_)++;
   model::rhs(model_, modes_, part, t, y, ydot, ws_, &mask);
-  for (int i = 0; i < size(); ++i)
-    if (!std::isfinite(ydot[i])) {
-      non_finite_state_ = i;
-      return false;
-    }
+  // Only the rows the masked evaluation wrote: its bodies' and its elements' internal states.
+  auto finite = [&](int first, int count) {
+    for (int i = first; i < first + count; ++i)
+      if (!std::isfinite(ydot[i])) {
+        non_finite_state_ = i;
+        return false;
+      }
+    return true;
+  };
+  for (int b : mask.bodies) {
+    const model::Body& body = model_.bodies[b];
+    if (body.q_offset >= 0 && !(finite(body.q_offset, body.ndof) && finite(body.v_offset, body.ndof))) return false;
+  }
+  for (int k : mask.wheel_contacts) {
+    const model::WheelContact& c = model_.wheel_contacts[k];
+    if (!finite(c.z_offset, static_cast<int>(c.contact->bristle_state_count()))) return false;
+  }
+  for (int k : mask.part_contacts)
+    if (!finite(model_.part_contacts[k].z_offset, 2)) return false;
+  for (int k : mask.spring_dampers)
+    if (model_.spring_dampers[k].z_offset >= 0 && !finite(model_.spring_dampers[k].z_offset, 2)) return false;
   return true;
 }
 

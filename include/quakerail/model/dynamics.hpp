@@ -25,14 +25,16 @@ struct CouplerState {
   bool converged = true;
 };
 
-/// Elements kept in an evaluation (1) or skipped (0), per element of each kind (part contacts per
-/// body pair, Model::part_body_pairs: all pairs of two bodies or none): the Jacobian's reduced
-/// evaluations (solve::ColouredJacobian) leave out what none of their columns touches.
+/// Elements kept in an evaluation, as ascending index lists per kind (part contacts per body pair,
+/// Model::part_body_pairs: all pairs of two bodies or none, and the part contacts of those
+/// pairs): the Jacobian's reduced evaluations (solve::ColouredJacobian) leave out what none of
+/// their columns touches, and cost what they keep, not the size of the model.
 struct ElementMask {
-  std::vector<char> spring_dampers, multilinear_springs, windowed_dampers, couplers, wheel_contacts, part_body_pairs;
-  // Bodies whose kinematics and equations of motion are evaluated (empty: all). Must hold every
-  // body a kept element reads; the rows of the others are left as they were.
-  std::vector<char> bodies;
+  std::vector<int> spring_dampers, multilinear_springs, windowed_dampers, couplers, wheel_contacts, part_body_pairs,
+      part_contacts;
+  // Bodies whose kinematics and equations of motion are evaluated. Must hold every body a kept
+  // element reads; the rows of the others are left as they were.
+  std::vector<int> bodies;
 };
 
 /// Scratch memory for one evaluation thread; one Model can serve many Workspaces.
@@ -75,9 +77,18 @@ struct Workspace {
   std::vector<PartGroup> pc_group;
   // Set only during a reduced evaluation (rhs with a mask): the elements it skips.
   const ElementMask* mask = nullptr;
-  bool kept(const std::vector<char> ElementMask::*kind, size_t k) const { return !mask || (mask->*kind)[k]; }
-  bool body_kept(size_t i) const { return !mask || mask->bodies.empty() || mask->bodies[i]; }
 };
+
+/// Calls f(k) for every element k < n of a kind, or only for the kept ones during a masked
+/// evaluation, in ascending order either way.
+template <class F>
+inline void for_each_kept(const Workspace& ws, const std::vector<int> ElementMask::*kind, size_t n, F&& f) {
+  if (ws.mask) {
+    for (int k : ws.mask->*kind) f(static_cast<size_t>(k));
+  } else {
+    for (size_t k = 0; k < n; ++k) f(k);
+  }
+}
 
 /// Pose and velocity of every body at time t from the state (fills R_WB, p_W, v_W, w_B, w_W).
 void compute_kinematics(const Model& model, const Modes& modes, double t, const double* y, Workspace& ws);

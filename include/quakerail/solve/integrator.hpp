@@ -89,7 +89,7 @@ class OdeSystem {
   /// dy/dt of a part; returns false if the result is not finite.
   bool rhs(model::Part part, double t, const double* y, double* ydot);
   /// The same with the masked-out elements skipped (model::ElementMask); counted as an
-  /// evaluation of `part`.
+  /// evaluation of `part`. Only the rows it computes are checked (and meaningful).
   bool rhs_masked(const model::ElementMask& mask, model::Part part, double t, const double* y, double* ydot);
   bool roots(double t, const double* y, double* g);
   long rhs_count(model::Part part) const;
