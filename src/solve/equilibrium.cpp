@@ -78,8 +78,8 @@ EquilibriumResult solve_static_equilibrium(const Model& m, double t, std::vector
         if (r.norm() < r_old) break;
         step *= 0.5;
       }
-      // The factorised matrix is kept while full steps cut the residual tenfold (a chord step).
-      refresh = !(step == 1.0 && r.norm() < 0.1 * r_old);
+      // The factorised matrix is kept while full steps at least halve the residual (chord steps).
+      refresh = !(step == 1.0 && r.norm() < 0.5 * r_old);
       ++res.iterations;
     }
     res.residual_N = r.lpNorm<Eigen::Infinity>();
