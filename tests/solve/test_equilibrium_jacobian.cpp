@@ -87,6 +87,35 @@ TEST(Equilibrium, StackSpringForcesCarryTheWeight) {
   for (int i = 0; i < m.nq; ++i) EXPECT_NEAR(rec.samples.back().y[i], y[i], 1e-9);
 }
 
+TEST(Equilibrium, FreeDirectionsStayPut) {
+  // One body hung from the ground by a single spring at its centre of mass: its three rotations
+  // have no stiffness (zero columns: the sparse LU cannot factorise the matrix, the minimum-norm
+  // decomposition takes over) and must stay where they start; the spring carries the weight.
+  model::Model m;
+  m.bodies.push_back(test::ground_body("ground"));
+  model::Body b = test::free_body("body", 1000.0, Vec3(100, 200, 300), Vec3(0, 0, 1.0));
+  b.angles0 = Vec3(0.02, -0.01, 0.3);
+  m.bodies.push_back(b);
+  model::SpringDamper sd;
+  sd.name = "hanger";
+  sd.a = {0, Vec3(0, 0, 1.0)};
+  sd.b = {1, Vec3::Zero()};
+  sd.frame_body = 0;
+  sd.stiffness_N_per_m = Vec3(1e5, 2e5, 1e6);
+  sd.damping_Ns_per_m = Vec3(1e3, 1e3, 1e3);
+  m.spring_dampers.push_back(sd);
+  model::compile(m);
+  std::vector<double> y = model::reference_state(m);
+  const std::vector<double> y0 = y;
+  const auto eq = solve::solve_static_equilibrium(m, 0.0, y);
+  ASSERT_TRUE(eq.converged) << eq.message;
+  const model::Body& body = m.bodies[1];
+  EXPECT_NEAR(y[body.q_offset + 2] - y0[body.q_offset + 2], -1000.0 * 9.80665 / 1e6, 1e-12);
+  EXPECT_NEAR(y[body.q_offset + 0], y0[body.q_offset + 0], 1e-12);
+  EXPECT_NEAR(y[body.q_offset + 1], y0[body.q_offset + 1], 1e-12);
+  for (int k = 3; k < 6; ++k) EXPECT_EQ(y[body.q_offset + k], y0[body.q_offset + k]) << "rotation " << k - 3;
+}
+
 TEST(Jacobian, ColouredSparseJacobianMatchesDenseCentralDifferences) {
   model::Model m = stack_model();
   std::vector<double> y = model::reference_state(m);
