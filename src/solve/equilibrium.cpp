@@ -1,6 +1,5 @@
 // Static equilibrium under gravity: Newton on the generalized forces with velocities held at zero.
 #include <Eigen/Dense>
-#include <Eigen/SparseLU>
 #include <algorithm>
 #include <cmath>
 
@@ -33,47 +32,6 @@ static Eigen::VectorXd residual(OdeSystem& sys, const Eigen::VectorXd& scale, do
   return scale.cwiseProduct(Eigen::Map<const Eigen::VectorXd>(ydot.data() + m.nq, m.nv));
 }
 
-// dr/dq (the q columns of the velocity rows, scaled) and its factorisation: sparse LU when the
-// matrix is regular, which the settled vehicles are; otherwise (a free direction such as an
-// unconstrained yaw, whose column is zero) the minimum-norm step of a complete orthogonal
-// decomposition, so that such directions stay put.
-class NewtonMatrix {
- public:
-  void factorise(const Model& m, const SparsePattern& pattern, const std::vector<double>& values,
-                 const Eigen::VectorXd& scale) {
-    std::vector<Eigen::Triplet<double>> entries;
-    for (int row = m.nq; row < m.nq + m.nv; ++row)
-      for (long k = pattern.row_ptr[row]; k < pattern.row_ptr[row + 1]; ++k)
-        if (pattern.col[k] < m.nq)
-          entries.emplace_back(row - m.nq, static_cast<int>(pattern.col[k]), scale[row - m.nq] * values[k]);
-    J_.resize(m.nv, m.nq);
-    J_.setFromTriplets(entries.begin(), entries.end());
-    dense_ = m.nv != m.nq;
-    if (!dense_) {
-      lu_.compute(J_);
-      dense_ = lu_.info() != Eigen::Success;
-    }
-    if (dense_) cod_.compute(Eigen::MatrixXd(J_));
-  }
-  // The Newton step for residual r; falls back to the decomposition if the LU step does not solve
-  // J dq = r to 1e-9 (a nearly singular matrix).
-  Eigen::VectorXd solve(const Eigen::VectorXd& r) {
-    if (!dense_) {
-      Eigen::VectorXd dq = lu_.solve(r);
-      if (dq.allFinite() && (J_ * dq - r).norm() <= 1e-9 * r.norm()) return dq;
-      dense_ = true;
-      cod_.compute(Eigen::MatrixXd(J_));
-    }
-    return cod_.solve(r);
-  }
-
- private:
-  Eigen::SparseMatrix<double> J_;
-  Eigen::SparseLU<Eigen::SparseMatrix<double>> lu_;
-  Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod_;
-  bool dense_ = false;
-};
-
 EquilibriumResult solve_static_equilibrium(const Model& m, double t, std::vector<double>& y) {
   EquilibriumResult res;
   OdeSystem sys(m);
@@ -84,7 +42,8 @@ EquilibriumResult solve_static_equilibrium(const Model& m, double t, std::vector
   ColouredJacobian jacobian(m, model::Part::All, /*reduce_wheels=*/true, /*internal_columns=*/false);
   const SparsePattern& pattern = jacobian.pattern();
   std::vector<double> values(pattern.nnz(), 0.0);
-  NewtonMatrix newton;
+  Eigen::MatrixXd J(m.nv, m.nq);
+  Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> decomposition;
   for (int i = m.nq; i < m.n_state(); ++i) y[i] = 0.0;
 
   // Force scale for the convergence test: the total weight (or 1 N).
@@ -101,10 +60,15 @@ EquilibriumResult solve_static_equilibrium(const Model& m, double t, std::vector
     for (int it = 0; it < 50 && r.lpNorm<Eigen::Infinity>() > tol; ++it) {
       if (refresh) {
         jacobian.evaluate(sys, t, y.data(), ydot.data(), values.data());
-        newton.factorise(m, pattern, values, scale);
+        J.setZero();
+        for (int row = m.nq; row < m.nq + m.nv; ++row)
+          for (long k = pattern.row_ptr[row]; k < pattern.row_ptr[row + 1]; ++k)
+            if (pattern.col[k] < m.nq) J(row - m.nq, pattern.col[k]) = scale[row - m.nq] * values[k];
+        decomposition.compute(J);
         ++res.jacobians;
       }
-      const Eigen::VectorXd dq = -newton.solve(r);
+      // Minimum-norm Newton step (free directions such as an unconstrained yaw stay put).
+      const Eigen::VectorXd dq = -decomposition.solve(r);
       double step = 1.0;
       const std::vector<double> y_old = y;
       const double r_old = r.norm();

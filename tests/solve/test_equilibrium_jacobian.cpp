@@ -89,8 +89,8 @@ TEST(Equilibrium, StackSpringForcesCarryTheWeight) {
 
 TEST(Equilibrium, FreeDirectionsStayPut) {
   // One body hung from the ground by a single spring at its centre of mass: its three rotations
-  // have no stiffness (zero columns: the sparse LU cannot factorise the matrix, the minimum-norm
-  // decomposition takes over) and must stay where they start; the spring carries the weight.
+  // have no stiffness (zero columns of the Newton matrix) and must stay where they start under
+  // the minimum-norm step; the spring carries the weight.
   model::Model m;
   m.bodies.push_back(test::ground_body("ground"));
   model::Body b = test::free_body("body", 1000.0, Vec3(100, 200, 300), Vec3(0, 0, 1.0));
