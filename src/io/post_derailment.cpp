@@ -82,7 +82,15 @@ PostDerailmentObserver::PostDerailmentObserver(const model::Model& m, std::vecto
 
 void PostDerailmentObserver::sample(double t, const double* y, const model::Modes& modes) {
   if (cars_.empty()) return;
-  model::rhs(m_, modes, model::Part::All, t, y, ydot_.data(), ws_);  // kinematics and part forces
+  // What the samples read: the poses, the element forces (brackets) and the part contacts; the
+  // wheel contacts, the costliest stage, are left out.
+  model::compute_kinematics(m_, modes, t, y, ws_);
+  for (size_t i = 0; i < m_.bodies.size(); ++i) {
+    ws_.force_W[i].setZero();
+    ws_.torque_B[i].setZero();
+  }
+  model::apply_elements(m_, modes, model::Part::All, ws_);
+  model::apply_part_contacts(m_, model::Part::All, y, ydot_.data(), ws_);
   if (csv_.is_open()) csv_ << fmt::format("{:.6f}", t);
   for (size_t n = 0; n < cars_.size(); ++n) {
     const Car& c = cars_[n];
