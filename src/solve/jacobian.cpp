@@ -217,9 +217,16 @@ ColouredJacobian::Plan ColouredJacobian::build_plan(const std::vector<char>& bod
     if (b.q_offset < 0) continue;
     for (int l = 0; l < b.ndof; ++l) body_of_column[b.q_offset + l] = body_of_column[b.v_offset + l] = static_cast<int>(i);
   }
+  // The bearing (bristle) columns of broken spring-dampers: their spring must stay in a reduced
+  // evaluation that perturbs them, whether or not one of its bodies moves.
+  std::vector<int> bearing_of_column(n, -1);
+  for (size_t e = 0; e < m.spring_dampers.size(); ++e)
+    if (m.spring_dampers[e].z_offset >= 0)
+      for (int l = 0; l < 2; ++l) bearing_of_column[m.spring_dampers[e].z_offset + l] = static_cast<int>(e);
   std::vector<std::vector<char>> sets;       // distinct touched-wheel sets
   std::vector<std::vector<char>> perturbed;  // per set: bodies perturbed by one of its groups
   std::vector<std::vector<char>> owners;     // per set: bodies owning a perturbed column (bristles too)
+  std::vector<std::vector<char>> bearings;   // per set: spring-dampers whose bearing columns it perturbs
   plan.wheel_evaluations = n_sel;  // f0
   for (int g = 0; g < n_groups; ++g) {
     if (plan.columns[g].empty()) continue;
@@ -244,11 +251,13 @@ ColouredJacobian::Plan ColouredJacobian::build_plan(const std::vector<char>& bod
       sets.push_back(set);
       perturbed.emplace_back(m.bodies.size(), 0);
       owners.emplace_back(m.bodies.size(), 0);
+      bearings.emplace_back(m.spring_dampers.size(), 0);
       plan.wheel_evaluations += count;  // the reduced base evaluation
     }
     for (int j : plan.columns[g]) {
       if (body_of_column[j] >= 0) perturbed[plan.group_reduced[g]][body_of_column[j]] = 1;
       if (column_body_[j] >= 0) owners[plan.group_reduced[g]][column_body_[j]] = 1;
+      if (bearing_of_column[j] >= 0) bearings[plan.group_reduced[g]][bearing_of_column[j]] = 1;
     }
     plan.wheel_evaluations += count;
   }
@@ -282,7 +291,8 @@ ColouredJacobian::Plan ColouredJacobian::build_plan(const std::vector<char>& bod
     }
     for (size_t e = 0; e < m.spring_dampers.size(); ++e) {
       const auto& sd = m.spring_dampers[e];
-      keep_if(k.spring_dampers, e, touched({sd.a.body, sd.b.body, sd.frame_body}), {sd.a.body, sd.b.body, sd.frame_body});
+      const bool kept = touched({sd.a.body, sd.b.body, sd.frame_body}) || bearings[r_i][e] != 0;
+      keep_if(k.spring_dampers, e, kept, {sd.a.body, sd.b.body, sd.frame_body});
     }
     for (size_t e = 0; e < m.multilinear_springs.size(); ++e) {
       const auto& st = m.multilinear_springs[e].stroke;

@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <utility>
 
 #include "quakerail/io/case_file.hpp"
 #include "quakerail/solve/jacobian.hpp"
@@ -81,30 +83,22 @@ TEST(PartialJacobian, RefreshedCarEqualsAFreshJacobianAndCostsLess) {
   EXPECT_LE(partial_evals, full_evals);
 }
 
-TEST(PartialJacobian, ReducedEvaluationsEqualTheWholeModelsDifferences) {
-  // Column groups evaluated with element and body masks (only the perturbed car's bodies and what
-  // their elements read) against every group evaluating the whole three-car model, at a state
-  // where the wheels of car 1 are in contact at other working points. Entries relative to their
-  // row's largest (the finite differences themselves carry ~1e-8 of it).
-  const io::Case c = io::load_case(kCase);
-  const model::Model& m = c.model;
-  std::vector<double> y = model::reference_state(m);
-  ASSERT_TRUE(solve::solve_static_equilibrium(m, 0.0, y).converged);
-  const auto& carbody = m.bodies[m.body_index("car1.carbody")];
-  const auto& wheelset = m.bodies[m.body_index("car1.wheelset1")];
-  y[carbody.q_offset + 1] += 0.02;
-  y[carbody.v_offset + 1] += 0.1;
-  y[wheelset.q_offset + 1] += 0.004;
-  for (int i = m.nq + m.nv; i < m.n_state(); ++i) y[i] = 1e-6 * std::sin(1.3 * i);  // bristles deflected
+// Largest difference between the Jacobians of the reduced and of the whole-model evaluations,
+// relative to each row's largest entry (the finite differences themselves carry ~1e-8 of it), at
+// state y with the model's modes set by `modes`. Also the count of nonzero entries.
+static std::pair<double, long> reduced_against_whole(const model::Model& m, const std::vector<double>& y,
+                                                     const std::function<void(model::Modes&)>& modes) {
   solve::OdeSystem sys(m);
+  modes(sys.modes());
   solve::ColouredJacobian reduced(m, model::Part::Implicit, /*reduce_wheels=*/true);
   solve::ColouredJacobian whole(m, model::Part::Implicit, /*reduce_wheels=*/false);
   const auto& p = reduced.pattern();
-  ASSERT_EQ(p.col, whole.pattern().col);
+  EXPECT_EQ(p.col, whole.pattern().col);
   std::vector<double> f(m.n_state()), a(p.nnz()), b(p.nnz());
-  ASSERT_TRUE(sys.rhs(model::Part::Implicit, 0.0, y.data(), f.data()));
-  ASSERT_TRUE(reduced.evaluate(sys, 0.0, y.data(), f.data(), a.data()));
-  ASSERT_TRUE(whole.evaluate(sys, 0.0, y.data(), f.data(), b.data()));
+  EXPECT_TRUE(sys.rhs(model::Part::Implicit, 0.0, y.data(), f.data()));
+  EXPECT_TRUE(reduced.evaluate(sys, 0.0, y.data(), f.data(), a.data()));
+  EXPECT_TRUE(whole.evaluate(sys, 0.0, y.data(), f.data(), b.data()));
+  EXPECT_LT(reduced.wheel_evaluations(), 0.5 * whole.wheel_evaluations());
   double worst = 0;
   long nonzero = 0;
   for (int r = 0; r < p.n; ++r) {
@@ -116,7 +110,48 @@ TEST(PartialJacobian, ReducedEvaluationsEqualTheWholeModelsDifferences) {
       nonzero += b[k] != 0.0;
     }
   }
+  return {worst, nonzero};
+}
+
+TEST(PartialJacobian, ReducedEvaluationsEqualTheWholeModelsDifferences) {
+  // Column groups evaluated with element and body masks (only the perturbed car's bodies and what
+  // their elements read) against every group evaluating the whole three-car model, at a state
+  // where the wheels of car 1 are in contact at other working points.
+  const io::Case c = io::load_case(kCase);
+  const model::Model& m = c.model;
+  std::vector<double> y = model::reference_state(m);
+  ASSERT_TRUE(solve::solve_static_equilibrium(m, 0.0, y).converged);
+  const auto& carbody = m.bodies[m.body_index("car1.carbody")];
+  const auto& wheelset = m.bodies[m.body_index("car1.wheelset1")];
+  y[carbody.q_offset + 1] += 0.02;
+  y[carbody.v_offset + 1] += 0.1;
+  y[wheelset.q_offset + 1] += 0.004;
+  for (int i = m.nq + m.nv; i < m.n_state(); ++i) y[i] = 1e-6 * std::sin(1.3 * i);  // bristles deflected
+  const auto [worst, nonzero] = reduced_against_whole(m, y, [](model::Modes&) {});
   EXPECT_LT(worst, 1e-6);
-  EXPECT_GT(nonzero, p.nnz() / 4);
-  EXPECT_LT(reduced.wheel_evaluations(), 0.5 * whole.wheel_evaluations());
+  EXPECT_GT(nonzero, m.n_state() * 4);
+}
+
+TEST(PartialJacobian, ReducedEvaluationsKeepTheBearingsOfBrokenFasteners) {
+  // Breakable fasteners, every one of car 1 broken and bearing on its pad with its bristles
+  // deflected: the bearing's bristle columns belong to the rail, and a reduced evaluation that
+  // perturbs only them must still evaluate the bearing (its friction force and bristle rate).
+  const io::Case c = io::load_case(kCase, {"track.fastener_strength_N=[0, 200000, 120000]"});
+  const model::Model& m = c.model;
+  std::vector<double> y = model::reference_state(m);
+  ASSERT_TRUE(solve::solve_static_equilibrium(m, 0.0, y).converged);
+  long bearings = 0;
+  for (const auto& e : m.spring_dampers)
+    if (e.z_offset >= 0 && e.name.rfind("car1.", 0) == 0) {
+      y[e.z_offset] = 2e-6;
+      y[e.z_offset + 1] = -1e-6;
+      ++bearings;
+    }
+  ASSERT_GT(bearings, 10);
+  const auto [worst, nonzero] = reduced_against_whole(m, y, [&](model::Modes& modes) {
+    for (size_t k = 0; k < m.spring_dampers.size(); ++k)
+      if (m.spring_dampers[k].z_offset >= 0 && m.spring_dampers[k].name.rfind("car1.", 0) == 0) modes.sd_broken[k] = 1;
+  });
+  EXPECT_LT(worst, 1e-6);
+  EXPECT_GT(nonzero, m.n_state() * 4);
 }
