@@ -25,8 +25,8 @@ namespace {
 void check_record(const GroundMotionRecord& r) {
   if (r.size() < 2)
     reject(r, "record", fmt::format("a record needs at least 2 samples to compute intensity measures, it has {}", r.size()));
-  if (!(r.dt > 0) || !std::isfinite(r.dt))
-    reject(r, "dt", fmt::format("the time step must be > 0 s and finite, got {}", r.dt));
+  if (!(r.dt >= 1e-6) || !std::isfinite(r.dt))
+    reject(r, "dt", fmt::format("the time step must be at least 1e-6 s and finite, got {} s", r.dt));
   for (double a : r.acceleration)
     if (!std::isfinite(a)) reject(r, "record", "every acceleration value must be finite");
 }
@@ -76,7 +76,11 @@ SpectralValue spectral_value(const GroundMotionRecord& record, double period_s, 
   // Sub-steps: at least 100 per period (a sampled peak then errs by < 5e-4); the acceleration
   // stays linear inside each.
   const double w = 2 * std::numbers::pi / period_s;
-  const int sub = std::max(1, static_cast<int>(std::ceil(100 * record.dt / period_s)));
+  const double sub_steps = std::ceil(100 * record.dt / period_s);
+  if (!(sub_steps <= 1e6))
+    reject(record, "period", fmt::format("a period of {} s is too short for the record's step of {} s (more than 1e6 sub-steps)",
+                                         period_s, record.dt));
+  const int sub = std::max(1, static_cast<int>(sub_steps));
   const double h = record.dt / sub;
   const StepMatrices m = nigam_jennings(w, damping, h);
 
@@ -96,7 +100,10 @@ SpectralValue spectral_value(const GroundMotionRecord& record, double period_s, 
       step(a[i] + (a[i + 1] - a[i]) * k / sub, a[i] + (a[i + 1] - a[i]) * (k + 1) / sub);
   // Back to zero over one sample step (the zero pad of record_processing), then free vibration.
   for (int k = 0; k < sub; ++k) step(a.back() * (sub - k) / sub, a.back() * (sub - k - 1) / sub);
-  const int free_steps = static_cast<int>(std::ceil(period_s / h));
+  const double free_span = std::ceil(period_s / h);
+  if (!(free_span <= 1e8))
+    reject(record, "period", fmt::format("a period of {} s needs more than 1e8 steps of the record's {} s", period_s, h));
+  const int free_steps = static_cast<int>(free_span);
   for (int k = 0; k < free_steps; ++k) step(0, 0);
   return {period_s, damping, sd, sv, sa, w * sd, w * w * sd};
 }

@@ -165,8 +165,13 @@ TEST(excitation_IntensityMeasures, BadInputIsAnInputError) {
   expect_input_error([&] { spectral_value(r, -1, 0.05); }, "r.csv", 0, 0, "period must be > 0 s");
   expect_input_error([&] { spectral_value(r, 1, 1.2); }, "r.csv", 0, 0, "damping ratio must be in [0, 1)");
   expect_input_error([&] { spectral_value(r, 1, std::nan("")); }, "r.csv", 0, 0, "damping ratio");
+  // Periods whose step counts overflow (found by fuzz_ground_motion: a record with dt = 2e-132 s).
+  expect_input_error([&] { spectral_value(r, 1e-300, 0.05); }, "r.csv", 0, 0, "too short for the record's step");
+  expect_input_error([&] { spectral_value(r, 1e9, 0.05); }, "r.csv", 0, 0, "needs more than 1e8 steps");
+  r.dt = 2e-132;
+  expect_input_error([&] { spectral_value(r, 0.5, 0.05); }, "r.csv", 0, 0, "time step must be at least 1e-6 s");
   r.dt = 0;
-  expect_input_error([&] { arias_intensity(r); }, "r.csv", 0, 0, "time step must be > 0 s");
+  expect_input_error([&] { arias_intensity(r); }, "r.csv", 0, 0, "time step must be at least 1e-6 s");
   GroundMotionRecord zero = sine(0, 1, 2, 20);
   zero.source = "z.csv";
   expect_input_error([&] { significant_duration(zero); }, "z.csv", 0, 0, "no energy");
