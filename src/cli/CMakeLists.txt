@@ -1,14 +1,12 @@
-# The commit the program is built from, baked in at configure time ("unknown" without git).
-set(QUAKERAIL_GIT_COMMIT "unknown")
+# The commit the program is built from, read at every build (a configure-time value went stale
+# with every commit after the configure), written to a generated header.
 find_package(Git QUIET)
-if(GIT_FOUND)
-  execute_process(COMMAND ${GIT_EXECUTABLE} describe --always --dirty
-                  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} RESULT_VARIABLE git_rc
-                  OUTPUT_VARIABLE git_out OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-  if(git_rc EQUAL 0 AND git_out)
-    set(QUAKERAIL_GIT_COMMIT "${git_out}")
-  endif()
-endif()
+set(git_commit_header ${CMAKE_CURRENT_BINARY_DIR}/generated/git_commit.hpp)
+add_custom_target(quakerail_git_commit
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${git_commit_header}
+          "-DGIT=${GIT_EXECUTABLE}" -P ${PROJECT_SOURCE_DIR}/cmake/write_git_commit.cmake
+  BYPRODUCTS ${git_commit_header}
+  COMMENT "Reading the git commit")
 set(quakerail_build_type "${CMAKE_BUILD_TYPE}")
 if(NOT quakerail_build_type)
   set(quakerail_build_type "unknown")
@@ -28,5 +26,7 @@ add_executable(quakerail
 target_compile_definitions(quakerail PRIVATE
   QUAKERAIL_VERSION="${PROJECT_VERSION}")
 set_source_files_properties(build_info.cpp PROPERTIES COMPILE_DEFINITIONS
-  "QUAKERAIL_GIT_COMMIT=\"${QUAKERAIL_GIT_COMMIT}\";QUAKERAIL_BUILD_TYPE=\"${quakerail_build_type}\"")
+  "QUAKERAIL_BUILD_TYPE=\"${quakerail_build_type}\"")
+add_dependencies(quakerail quakerail_git_commit)
+target_include_directories(quakerail PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(quakerail PRIVATE quakerail_io quakerail_study quakerail_compare quakerail_contact quakerail_excitation CLI11::CLI11 fmt::fmt quakerail_warnings)

@@ -1,14 +1,13 @@
-// The build facts baked in at configure time (only this file is recompiled when they change).
+// The build facts: version and build type from the configure, the commit from the build
+// (generated/git_commit.hpp; only this file is recompiled when they change).
 #include <string>
 #include <vector>
 
+#include "git_commit.hpp"
 #include "run_support.hpp"
 
 #ifndef QUAKERAIL_VERSION
 #define QUAKERAIL_VERSION "unknown"
-#endif
-#ifndef QUAKERAIL_GIT_COMMIT
-#define QUAKERAIL_GIT_COMMIT "unknown"
 #endif
 #ifndef QUAKERAIL_BUILD_TYPE
 #define QUAKERAIL_BUILD_TYPE "unknown"

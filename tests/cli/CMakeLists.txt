@@ -58,8 +58,11 @@ add_test(NAME cli.run_states_derailment COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_
          -DCASE=${cases}/single_car_sine_2Hz.yaml -DOUT=${CMAKE_CURRENT_BINARY_DIR}/outcome
          "-DARGS=--set;time.end_s=0.6" -P ${CMAKE_CURRENT_SOURCE_DIR}/check_outcome.cmake)
 # Provenance: OUTDIR/resolved_case.yaml reproduces the run byte for byte (records, vehicle file).
+# provenance.git_commit is the commit the sources are at (read at build time, not at configure).
+find_package(Git QUIET)
 add_test(NAME cli.resolved_case_reproduces COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:quakerail>
          -DCASE=${cases}/single_car_elcentro.yaml -DOUT=${CMAKE_CURRENT_BINARY_DIR}/resolved
+         "-DGIT=${GIT_EXECUTABLE}" -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
          "-DARGS=--set;time.end_s=0.2;--set;solver.rtol=2e-4" -P ${CMAKE_CURRENT_SOURCE_DIR}/reproduce_resolved.cmake)
 # Used output folders, --force, and output paths that cannot be used.
 add_test(NAME cli.output_folder_rules COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:quakerail>

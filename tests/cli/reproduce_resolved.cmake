@@ -1,6 +1,9 @@
 # OUT/a/resolved_case.yaml reproduces the run: rerun from it (another working directory), the
 # time series is byte-identical. summary.json has the provenance with input-file checksums.
-# Usage: cmake -DEXE=... -DCASE=... -DOUT=... [-DARGS="--set;KEY=VALUE"] -P reproduce_resolved.cmake
+# provenance.git_commit names the commit the sources are at (checked when GIT and SOURCE_DIR are
+# given and SOURCE_DIR is a git checkout).
+# Usage: cmake -DEXE=... -DCASE=... -DOUT=... [-DARGS="--set;KEY=VALUE"] [-DGIT=... -DSOURCE_DIR=...]
+#        -P reproduce_resolved.cmake
 file(REMOVE_RECURSE ${OUT})
 file(MAKE_DIRECTORY ${OUT})
 execute_process(COMMAND ${EXE} run ${CASE} -o ${OUT}/a ${ARGS} RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
@@ -46,5 +49,18 @@ endforeach()
 string(JSON date GET "${summary}" provenance date_utc)
 if(NOT date MATCHES "^[0-9][0-9][0-9][0-9]-[0-9][0-9]-[0-9][0-9]T[0-9][0-9]:[0-9][0-9]:[0-9][0-9]Z$")
   message(FATAL_ERROR "provenance.date_utc is not ISO 8601 UTC: ${date}")
+endif()
+if(GIT AND SOURCE_DIR)
+  execute_process(COMMAND ${GIT} rev-parse HEAD WORKING_DIRECTORY ${SOURCE_DIR} RESULT_VARIABLE rc
+                  OUTPUT_VARIABLE head OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  if(rc EQUAL 0)
+    string(JSON commit GET "${summary}" provenance git_commit)
+    string(REGEX REPLACE "-dirty$" "" hash "${commit}")
+    string(LENGTH "${hash}" len)
+    string(SUBSTRING "${head}" 0 ${len} head_prefix)
+    if(len LESS 7 OR NOT hash STREQUAL head_prefix)
+      message(FATAL_ERROR "provenance.git_commit is ${commit}, the sources are at ${head} (rebuild?)")
+    endif()
+  endif()
 endif()
 message(STATUS "resolved case reproduces the run; ${n} input files with matching SHA-256")
