@@ -16,7 +16,8 @@ namespace fs = std::filesystem;
 namespace {
 
 nlohmann::json stats_json(const solve::SolverStats& s) {
-  return {{"steps", s.steps}, {"failed_steps", s.failed_steps}, {"rhs_explicit", s.rhs_explicit},
+  return {{"steps", s.steps}, {"failed_steps", s.failed_steps},
+          {"convergence_failures", s.convergence_failures}, {"rhs_explicit", s.rhs_explicit},
           {"rhs_implicit", s.rhs_implicit}, {"jacobian_evals", s.jacobian_evals},
           {"partial_jacobian_evals", s.partial_jacobian_evals}, {"jacobian_blocks_refreshed", s.jacobian_blocks_refreshed},
           {"linear_setups", s.linear_setups},
@@ -28,6 +29,7 @@ solve::SolverStats stats_from(const nlohmann::json& j) {
   solve::SolverStats s;
   s.steps = j.at("steps");
   s.failed_steps = j.at("failed_steps");
+  s.convergence_failures = j.value("convergence_failures", 0L);  // checkpoints before this counter
   s.rhs_explicit = j.at("rhs_explicit");
   s.rhs_implicit = j.at("rhs_implicit");
   s.jacobian_evals = j.at("jacobian_evals");

@@ -160,6 +160,7 @@ void TimeseriesWriter::flush() {
 nlohmann::json solver_stats_json(const solve::SolverStats& s) {
   return {{"steps", s.steps},
           {"failed_steps", s.failed_steps},
+          {"convergence_failures", s.convergence_failures},
           {"rhs_explicit_evals", s.rhs_explicit},
           {"rhs_implicit_evals", s.rhs_implicit},
           {"jacobian_evals", s.jacobian_evals},

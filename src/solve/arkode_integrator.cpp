@@ -375,6 +375,7 @@ SolverStats ArkodeIntegrator::read_counters() const {
   ARKStepGetNumErrTestFails(mem_, &s.failed_steps);
   ARKStepGetNumStepSolveFails(mem_, &conv_fails);
   s.failed_steps += conv_fails;
+  s.convergence_failures = conv_fails;
   s.jacobian_evals = jacobian_evals_;
   ARKStepGetNumLinSolvSetups(mem_, &s.linear_setups);
   ARKStepGetNumNonlinSolvIters(mem_, &s.nonlinear_iters);
@@ -387,6 +388,7 @@ static void add_segment(SolverStats& total, const SolverStats& now, const Solver
   auto add = [](long& t, long n, long b) { t += n >= b ? n - b : n; };
   add(total.steps, now.steps, base.steps);
   add(total.failed_steps, now.failed_steps, base.failed_steps);
+  add(total.convergence_failures, now.convergence_failures, base.convergence_failures);
   add(total.jacobian_evals, now.jacobian_evals, base.jacobian_evals);
   add(total.linear_setups, now.linear_setups, base.linear_setups);
   add(total.nonlinear_iters, now.nonlinear_iters, base.nonlinear_iters);

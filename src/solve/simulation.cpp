@@ -31,6 +31,7 @@ static std::string position_text(const model::Model& model, const std::string& b
 static void add_stats(SolverStats& a, const SolverStats& b) {
   a.steps += b.steps;
   a.failed_steps += b.failed_steps;
+  a.convergence_failures += b.convergence_failures;
   a.rhs_explicit += b.rhs_explicit;
   a.rhs_implicit += b.rhs_implicit;
   a.jacobian_evals += b.jacobian_evals;

@@ -108,6 +108,7 @@ bool from_json_line(const std::string& line, RunRecord* out) {
       const json& s = j["solver"];
       r.stats.steps = s.value("steps", 0L);
       r.stats.failed_steps = s.value("failed_steps", 0L);
+      r.stats.convergence_failures = s.value("convergence_failures", 0L);
       r.stats.rhs_explicit = s.value("rhs_explicit_evals", 0L);
       r.stats.rhs_implicit = s.value("rhs_implicit_evals", 0L);
       r.stats.jacobian_evals = s.value("jacobian_evals", 0L);
