@@ -9,9 +9,9 @@
 # The seed paper (Goto et al. 2025, Fig. 10) finds that the single car derails near 12 s under this
 # input while the lead car of the three-car train does not; Figs. 11-12 show the buffer forces
 # (larger in extension) and the yaw-damper stroke crossing +-40 mm. quakerail gives (rtol 1e-4,
-# reference car, 2026-12-18): car 1 rocks with wheel lifts up to 0.50 m and its lifted right
-# wheels pass the 70 mm criterion in the air at 3.06 s (the single car with the same tapered
-# input: 3.10 s); it ends back on the rails, as do cars 2 and 3 (largest roll 0.021 and
+# reference car, 2026-12-23, build e1e6535): car 1 rocks with wheel lifts up to 0.50 m and its
+# lifted right wheels pass the 70 mm criterion in the air at 3.06 s (the single car with the same
+# tapered input: 3.10 s); it ends back on the rails, as do cars 2 and 3 (largest roll 0.021 and
 # 0.0005 rad); buffer force on car 1 -119 ... +22 kN axially, up to 50 kN laterally; yaw-damper
 # stroke up to 171 mm. docs/results.md.
 case:
