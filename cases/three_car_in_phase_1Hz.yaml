@@ -4,8 +4,8 @@
 # three_car_car1_only_0p5Hz_520mm.yaml); every section moves by five periods of a 1 Hz, 150 mm
 # lateral sine (peak 5.9 m/s^2), then rests to 10 s. The paper finds the in-phase limit close to
 # the single car's; with identical motion of all cars the inter-car members carry little force.
-# quakerail gives (rtol 1e-4, reference car, 2026-12-23): no derailment; wheel lift up to 106 mm,
-# |dy_rel| up to 13 mm, carbody roll up to 0.16 rad.
+# quakerail gives (rtol 1e-4, reference car, 2026-12-23, build e1e6535): no derailment; wheel
+# lift up to 105 mm, |dy_rel| up to 13 mm, carbody roll up to 0.16 rad.
 case:
   name: three_car_in_phase_1Hz
   description: three cars, all sections in phase, 5 periods of 1 Hz / 150 mm lateral sine, 10 s
