@@ -12,10 +12,10 @@
 #     lateral scale (the customary V/H ratio): scale 2.0 (PGA 0.319 g -> 0.64 g). It is therefore
 #     fully correlated with the lateral input; replace it with the real UP component when one is
 #     added to the data folder.
-# Expect (measured with quakerail, rtol 1e-4, reference car, 2026-12-18): no derailment in 15 s.
-# The car rocks: the left wheels lift by up to 10.6 mm and the right ones by 7.2 mm, |dy_rel|
-# stays below 11 mm, carbody roll reaches 0.072 rad; no wheel touches the slab. (The earlier
-# CRH6-type car lifted its wheels by up to 48 mm under the same input.)
+# Expect (measured with quakerail, rtol 1e-4, reference car, 2026-12-23, build e1e6535): no
+# derailment in 15 s. The car rocks: the left wheels lift by up to 10.6 mm and the right ones by
+# 7.2 mm, |dy_rel| stays below 11 mm, carbody roll reaches 0.072 rad; no wheel touches the slab.
+# (The earlier CRH6-type car lifted its wheels by up to 48 mm under the same input.)
 case:
   name: single_car_elcentro
   description: single car, El Centro 1940 N-S x3 laterally (0.84 g) + the same record x2 as a stand-in vertical, 15 s; rocks with wheel lift, no derailment

@@ -8,10 +8,11 @@
 # (docs/viaduct_response.md, "Defaults"): equivalent period 0.5 s, 5 % damping, 500 t per car
 # section, Clough (peak-oriented) restoring force yielding at k_h = 0.5 with 5 % post-yield
 # stiffness; the vehicle's forces act on the deck (interaction on).
-# Expect (measured with quakerail, rtol 1e-4, 2026-12-18): no derailment in 15 s. The deck
-# yields both ways (ductility demand 4.2, u from -87 to +130 mm, peak restoring force 2.84 MN);
-# the car rocks much harder than on the prescribed section: wheel lift up to 66 mm (10.6 mm in
-# single_car_elcentro.yaml), carbody roll 0.114 rad, |dy_rel| below 11 mm (docs/viaduct_response.md).
+# Expect (measured with quakerail, rtol 1e-4, 2026-12-23, build e1e6535): no derailment in 15 s.
+# The deck yields both ways (ductility demand 4.2, u from -87 to +130 mm, peak restoring force
+# 2.84 MN); the car rocks much harder than on the prescribed section: wheel lift up to 66 mm
+# (10.6 mm in single_car_elcentro.yaml), carbody roll 0.114 rad, |dy_rel| below 11 mm
+# (docs/viaduct_response.md).
 case:
   name: single_car_viaduct_elcentro
   description: single car on a responding viaduct (T 0.5 s, 5 %, 500 t, Clough k_h 0.5), El Centro 1940 N-S x3 at its base + stand-in vertical x2, 15 s
