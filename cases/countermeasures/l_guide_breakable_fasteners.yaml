@@ -11,9 +11,10 @@
 # vehicle parts in their body's frame (wheelset: origin on the axle, rail top at z = -0.43 m;
 # bogie: origin at its centre of mass, rail top at z = -0.51 m).
 # Outcome: summary.json post_derailment (max_lateral_deviation_m, device forces, rails).
-# This case: the L-guide on fasteners that can break. Measured (2026-12-18): derails at 0.446 s,
-# the guides' pull breaks 12 of the 48 clips from 0.484 s, the rails tip up to 43 deg, the
-# wheelsets go 0.235 m from the centre line (0.120 m on unbreakable fasteners), 23 s of CPU.
+# This case: the L-guide on fasteners that can break. Measured (2026-12-23, build e1e6535):
+# derails at 0.446 s, the guides' pull breaks 12 of the 48 clips from 0.484 s, the rails tip up
+# to 43 deg, the wheelsets go 0.235 m from the centre line (0.120 m on unbreakable fasteners);
+# 23 s of CPU (2026-12-18).
 case:
   name: countermeasure_l_guide_breakable_fasteners
   description: "single car, 2 Hz / 80 mm lateral sine (derails, thrown sideways), 5 s; device: L-shaped vehicle guide on every axle box, on fasteners that can break (no overturning prevention device)"
