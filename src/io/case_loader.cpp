@@ -348,6 +348,7 @@ Case build_case(const Document& doc) {
   c.model.split.kinematics_implicit = split.string("kinematics") == "implicit";
   c.model.split.gravity_implicit = split.string("gravity") == "implicit";
   c.model.split.gyroscopic_implicit = split.string("gyroscopic") == "implicit";
+  c.model.locate_spring_breakpoints = root.map("solver").boolean("locate_spring_breakpoints");
   c.start_from_equilibrium = root.string("initial_state") == "equilibrium";
   c.model.gravity_W = root.vec3("gravity_mps2");
   read_motions(root, c.model);

@@ -67,7 +67,7 @@ const Schema kSpringDamperSchema{
 const Schema kMultilinearSchema{
     "multilinear_spring",
     "Force-stroke spring (stopper, bump stop, buffer): F(s) interpolates the points linearly and "
-    "extends the end segments; interior points are events. Tension positive: F > 0 resists "
+    "extends the end segments; interior points are events (unless solver.locate_spring_breakpoints is false). Tension positive: F > 0 resists "
     "extension.",
     {
         string("name").required().doc("element name"),
@@ -133,6 +133,7 @@ const Schema kSolverSchema{
         integer("max_error_test_failures").min(1).max(100).def("20").doc("adaptive schemes: error-test failures allowed in one step before the run fails (ARKODE's default: 7)"),
         integer("max_nonlinear_iters").min(0).max(50).def("6").doc("imex/dirk: Newton iterations per stage before a convergence failure, 0 = ARKODE's default (3); docs/solvers.md"),
         integer("predictor").min(-1).max(5).def("3").doc("imex/dirk: ARKODE predictor method for the Newton initial guess (0 trivial, 3 cutoff order, ... 5), -1 = ARKODE's default (0); docs/solvers.md"),
+        boolean("locate_spring_breakpoints").def("true").doc("the breakpoints of multilinear springs (stoppers) are events where the step ends; false: the adaptive step passes them under its error control, the segment following the stroke (docs/solvers.md \"Events\")"),
         boolean("deduce_implicit_rhs").def("false").doc("imex/dirk: stage derivatives of the implicit part from the Newton solution, not a new evaluation (docs/solvers.md)"),
         number("cd_step_s", "s").min(0).def("0").doc("central-difference step, 0 = cd_safety x stable step"),
         number("cd_safety").min_exclusive(0).max(1).def("0.9").doc("fraction of the stable step (LS-DYNA TSSFAC)"),

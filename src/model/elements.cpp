@@ -175,8 +175,8 @@ void apply_elements(const Model& m, const Modes& modes, Part part, Workspace& ws
   for_each_kept(ws, &ElementMask::multilinear_springs, m.multilinear_springs.size(), [&](size_t k) {
     const MultilinearSpring& e = m.multilinear_springs[k];
     if (!selected(part, e.implicit)) return;
-    const int j = modes.ml_segment[k];
     const double s = stroke_value(e.stroke, ws);
+    const int j = m.locate_spring_breakpoints ? modes.ml_segment[k] : law_segment(e.stroke_m, s);
     const double c = engaged_damping(e, j, s);
     const double f = law_force(e.stroke_m, e.force_N, j, s) + (c != 0.0 ? c * stroke_rate(e.stroke, ws) : 0.0);
     apply_stroke_force(e.stroke, f, ws);

@@ -114,7 +114,7 @@ bool root_functions(const Model& m, Modes& modes, double t, const double* y, dou
                     Workspace& ws) {
   compute_kinematics(m, modes, t, y, ws);
   bool finite = true;
-  for (size_t k = 0; k < m.multilinear_springs.size(); ++k) {
+  for (size_t k = 0; m.locate_spring_breakpoints && k < m.multilinear_springs.size(); ++k) {
     const MultilinearSpring& e = m.multilinear_springs[k];
     const double s = stroke_value(e.stroke, ws);
     const int r0 = m.ml_root_offset[k];
@@ -275,7 +275,7 @@ EventRecord apply_root(const Model& m, Modes& modes, int root, int direction, do
   for (size_t k = 0; k < m.multilinear_springs.size(); ++k) {
     const MultilinearSpring& e = m.multilinear_springs[k];
     const int r0 = m.ml_root_offset[k];
-    const int n_r = static_cast<int>(e.stroke_m.size()) - 2;
+    const int n_r = m.locate_spring_breakpoints ? static_cast<int>(e.stroke_m.size()) - 2 : 0;
     if (root < r0 || root >= r0 + n_r) continue;
     const int point = root - r0 + 1;
     const int before = modes.ml_segment[k];

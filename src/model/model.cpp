@@ -118,7 +118,7 @@ void compile(Model& m) {
       }
     }
     m.ml_root_offset.push_back(m.n_roots);
-    m.n_roots += static_cast<int>(n) - 2;
+    if (m.locate_spring_breakpoints) m.n_roots += static_cast<int>(n) - 2;
   }
   m.wd_root_offset.clear();
   for (WindowedDamper& e : m.windowed_dampers) {

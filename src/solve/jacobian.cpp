@@ -459,7 +459,8 @@ void ColouredJacobian::mode_signatures(const model::Modes& modes, const model::W
     mix(a, value);
     if (m.bodies[b].block != m.bodies[a].block) mix(b, value);
   };
-  for (size_t i = 0; i < m.multilinear_springs.size(); ++i)
+  // (Springs whose breakpoints are not located keep their segment out of the modes.)
+  for (size_t i = 0; m.locate_spring_breakpoints && i < m.multilinear_springs.size(); ++i)
     mix2(m.multilinear_springs[i].stroke.a.body, m.multilinear_springs[i].stroke.b.body, modes.ml_segment[i]);
   for (size_t i = 0; i < m.windowed_dampers.size(); ++i)
     mix2(m.windowed_dampers[i].stroke.a.body, m.windowed_dampers[i].stroke.b.body, modes.wd_active[i]);

@@ -154,6 +154,60 @@ TEST(Events, WindowedDamperForceIsExactlyZeroOutsideTheWindow) {
   for (size_t i = 0; i < got.size(); ++i) EXPECT_NEAR(got[i], expected[i], 1e-6);
 }
 
+// A free mass at v0 along +Y into a stopper (free gap g, then stiffness k, no damping): contact
+// from t1 = g / v0 for half a period pi / w (w = sqrt(k / m)), then back at -v0. Oracle: the
+// closed form, with the breakpoint located as an event and with the adaptive step passing it
+// (Model::locate_spring_breakpoints = false: no root, the segment follows the stroke).
+TEST(Events, StopperImpactFollowsTheClosedFormLocatedOrStepped) {
+  constexpr double kM = 100, kK = 1e6, kV0 = 0.5, kG = 0.01;
+  const double w = std::sqrt(kK / kM), t1 = kG / kV0, t2 = t1 + kPi / w;
+  auto y_exact = [&](double t) {
+    if (t <= t1) return kV0 * t;
+    if (t <= t2) return kG + kV0 / w * std::sin(w * (t - t1));
+    return kG - kV0 * (t - t2);
+  };
+  for (const auto scheme : {solve::Scheme::Imex, solve::Scheme::Erk}) {
+    for (const bool located : {true, false}) {
+      model::Model m;
+      m.gravity_W.setZero();
+      m.locate_spring_breakpoints = located;
+      m.bodies.push_back(test::ground_body("ground"));
+      model::Body b = test::free_body("mass", kM, Vec3(1, 1, 1), Vec3::Zero());
+      b.velocity0_W = Vec3(0, kV0, 0);
+      m.bodies.push_back(b);
+      model::MultilinearSpring st;
+      st.name = "stopper";
+      st.stroke.a = {0, Vec3::Zero()};
+      st.stroke.b = {1, Vec3::Zero()};
+      st.stroke.axis_F = Vec3::UnitY();
+      st.stroke_m = {-1.0, kG, kG + 0.1};
+      st.force_N = {0.0, 0.0, kK * 0.1};
+      m.multilinear_springs.push_back(st);
+      model::compile(m);
+      EXPECT_EQ(m.n_roots, located ? 1 : 0);
+      test::RecordingObserver rec(m);
+      solve::SolverOptions opt;
+      opt.scheme = scheme;
+      opt.rtol = 1e-8;
+      opt.atol_position_m = 1e-10;
+      opt.atol_velocity_mps = 1e-8;
+      solve::RunOptions ro;
+      ro.t_end_s = 0.1;
+      ro.output_dt_s = 1e-3;
+      const auto res = solve::simulate(m, opt, ro, model::reference_state(m), &rec);
+      const std::string what = solve::scheme_name(scheme) + (located ? ", located" : ", stepped");
+      ASSERT_TRUE(res.ok) << what << ": " << res.failure;
+      const int qy = m.bodies[1].q_offset + 1, vy = m.bodies[1].v_offset + 1;
+      double worst = 0;
+      for (const auto& smp : rec.samples) worst = std::max(worst, std::abs(smp.y[qy] - y_exact(smp.t)));
+      EXPECT_LT(worst, 1e-7) << what;
+      EXPECT_NEAR(rec.samples.back().y[vy], -kV0, 1e-6) << what;  // no energy gained or lost
+      EXPECT_EQ(rec.events.size(), located ? 2u : 0u) << what;
+      std::printf("  %s: largest position error %.2e m, %ld steps\n", what.c_str(), worst, res.stats.steps);
+    }
+  }
+}
+
 TEST(Events, DerailmentCriteriaAtAnalyticTimesAndOptionalStop) {
   // A "wheel" on the shaker moves laterally A sin(w t) relative to a fixed "rail": the 70 mm
   // lateral criterion is reached first at asin(0.07/A)/w; the drop criterion never.

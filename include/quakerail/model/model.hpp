@@ -300,6 +300,11 @@ struct Model {
   std::vector<std::array<int, 2>> part_body_pairs;  // filled by compile(): distinct (vehicle, track) bodies
   Vec3 gravity_W{0, 0, -9.80665};   // [m/s^2]
   ImexSplit split;
+  // Breakpoints of the multilinear springs (stoppers, bump stops): true, located as events (the
+  // step ends there, the segment is a mode between events); false, the segment follows the stroke
+  // at every evaluation and the adaptive step passes the kinks under its error control
+  // (docs/solvers.md "Events").
+  bool locate_spring_breakpoints = true;
 
   // Filled by compile().
   int nq = 0, nv = 0, nz = 0;       // sizes of the q, v, z blocks
