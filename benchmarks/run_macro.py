@@ -9,8 +9,8 @@ work_precision.csv. Usage (from the repository root, after scripts/setup.sh):
     python3 benchmarks/run_macro.py [--out FILE] [--only runs|compare|scaling] [--end-s T]
 
 `--only scaling` runs the cost-per-car table of issue 17: cases/sixteen_car_in_phase_1Hz.yaml with
-`train.cars` = 1, 3, 6, 12, 16 for 5 s, with ImEx and with the central difference, then the whole
-15-s sixteen-car case with ImEx.
+`train.cars` = 1, 3, 6, 12, 16 for 5 s, with ImEx (the stoppers' breakpoints passed, as the case
+has it, and located) and with the central difference, then the whole 15-s sixteen-car case.
 
 `--end-s T` shortens every case to T seconds (a smoke run; the numbers in benchmarks/README.md
 are from the full cases). Nothing else should run on the machine while it measures.
@@ -53,7 +53,8 @@ COMPARES = [
 # The cost-per-car table: (cars, scheme) for 5 s of the in-phase 1 Hz / 30 mm case.
 SCALING_CASE = "cases/sixteen_car_in_phase_1Hz.yaml"
 SCALING_CARS = [1, 3, 6, 12, 16]
-SCALING_SCHEMES = ["imex", "cd"]
+# (label, scheme, stoppers' breakpoints located): the case passes them (docs/solvers.md "Events").
+SCALING_SCHEMES = [("imex", "imex", "false"), ("imex_located", "imex", "true"), ("cd", "cd", "false")]
 SCALING_END_S = 5.0
 
 
@@ -151,12 +152,13 @@ def main():
                       f"steps {r['solver']['steps']:7}  jac {r['solver']['jacobian_evals']:6}", flush=True)
                 result["runs"].append(r)
         if a.only == "scaling":
-            for scheme in SCALING_SCHEMES:
+            for label, scheme, located in SCALING_SCHEMES:
                 for cars in SCALING_CARS:
-                    name = f"in_phase_{cars}_cars_{scheme}"
-                    r = run_case(a.exe, name, SCALING_CASE, [f"train.cars={cars}", f"solver.scheme={scheme}"],
+                    name = f"in_phase_{cars}_cars_{label}"
+                    r = run_case(a.exe, name, SCALING_CASE, [f"train.cars={cars}", f"solver.scheme={scheme}",
+                                                            f"solver.locate_spring_breakpoints={located}"],
                                  a.end_s or SCALING_END_S, tmp)
-                    r["cars"], r["scheme"] = cars, scheme
+                    r["cars"], r["scheme"], r["breakpoints_located"] = cars, scheme, located == "true"
                     r["wall_per_car_s"] = round(r["wall_time_s"] / cars, 4)
                     print(f"{name:34} wall {r['wall_time_s']:8.2f} s  per car {r['wall_per_car_s']:7.3f} s  "
                           f"steps {r['solver']['steps']:7}  jac {r['solver']['jacobian_evals']:6}", flush=True)
