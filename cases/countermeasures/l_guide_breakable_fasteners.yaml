@@ -14,7 +14,7 @@
 # This case: the L-guide on fasteners that can break. Measured (2026-12-23, build e1e6535):
 # derails at 0.446 s, the guides' pull breaks 12 of the 48 clips from 0.484 s, the rails tip up
 # to 43 deg, the wheelsets go 0.235 m from the centre line (0.120 m on unbreakable fasteners);
-# 23 s of CPU (2026-12-18).
+# 14.0 s of CPU (2026-12-23, b03a9f2).
 case:
   name: countermeasure_l_guide_breakable_fasteners
   description: "single car, 2 Hz / 80 mm lateral sine (derails, thrown sideways), 5 s; device: L-shaped vehicle guide on every axle box, on fasteners that can break (no overturning prevention device)"

@@ -14,7 +14,7 @@
 # This case: the L-guide on fasteners that can break, with the rail overturning prevention
 # device. Measured (2026-12-23, build e1e6535): derails at 0.463 s, no clip breaks (the brackets
 # take up to 1.0 MN over the car), rails within 2.7 deg, wheelsets 0.135 m from the centre line;
-# 29 s of CPU (2026-12-18).
+# 14.3 s of CPU (2026-12-23, b03a9f2).
 case:
   name: countermeasure_l_guide_overturning_device
   description: "single car, 2 Hz / 80 mm lateral sine (derails, thrown sideways), 5 s; device: L-shaped vehicle guide on every axle box, fasteners that can break, and the rail overturning prevention device (JR East combination)"
