@@ -302,13 +302,7 @@ TEST(ViaductSdof, RestoringForceCarriesTheLateralLoadInEquilibrium) {
     m.gravity_W = Vec3(0, 0.8, -9.80665);
     const double M = 1.2e4;
     m.bodies.push_back(test::free_body("mass", M, Vec3(1e3, 1e3, 1e3), Vec3(0, 0, 1)));
-    model::SpringDamper e;
-    e.name = "hanger";
-    e.a = {0, Vec3(0, 0, 1)};
-    e.b = {1, Vec3::Zero()};
-    e.frame_body = 0;
-    e.stiffness_N_per_m = Vec3(1e8, 1e8, 1e8);
-    m.spring_dampers.push_back(e);
+    m.spring_dampers.push_back(test::hanger_spring(0, Vec3(0, 0, 1), 1, Vec3(1e8, 1e8, 1e8)));
     model::compile(m);
     std::vector<double> y = model::reference_state(m);
     const auto eq = solve::solve_static_equilibrium(m, 0.0, y);

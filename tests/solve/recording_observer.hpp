@@ -55,6 +55,20 @@ inline model::Body free_body(const std::string& name, double mass, const Vec3& i
   return b;
 }
 
+// A spring-damper "hanger" from a point of body `from` (in its axes, which are also the spring's
+// frame) to the centre of mass of body `to`.
+inline model::SpringDamper hanger_spring(int from, const Vec3& point_B, int to, const Vec3& stiffness_N_per_m,
+                                         const Vec3& damping_Ns_per_m = Vec3::Zero()) {
+  model::SpringDamper s;
+  s.name = "hanger";
+  s.a = {from, point_B};
+  s.b = {to, Vec3::Zero()};
+  s.frame_body = from;
+  s.stiffness_N_per_m = stiffness_N_per_m;
+  s.damping_Ns_per_m = damping_Ns_per_m;
+  return s;
+}
+
 inline model::Body ground_body(const std::string& name, int motion = -1) {
   model::Body b;
   b.name = name;

@@ -96,14 +96,7 @@ TEST(Equilibrium, FreeDirectionsStayPut) {
   model::Body b = test::free_body("body", 1000.0, Vec3(100, 200, 300), Vec3(0, 0, 1.0));
   b.angles0 = Vec3(0.02, -0.01, 0.3);
   m.bodies.push_back(b);
-  model::SpringDamper sd;
-  sd.name = "hanger";
-  sd.a = {0, Vec3(0, 0, 1.0)};
-  sd.b = {1, Vec3::Zero()};
-  sd.frame_body = 0;
-  sd.stiffness_N_per_m = Vec3(1e5, 2e5, 1e6);
-  sd.damping_Ns_per_m = Vec3(1e3, 1e3, 1e3);
-  m.spring_dampers.push_back(sd);
+  m.spring_dampers.push_back(test::hanger_spring(0, Vec3(0, 0, 1.0), 1, Vec3(1e5, 2e5, 1e6), Vec3(1e3, 1e3, 1e3)));
   model::compile(m);
   std::vector<double> y = model::reference_state(m);
   const std::vector<double> y0 = y;
