@@ -223,10 +223,14 @@ ColouredJacobian::Plan ColouredJacobian::build_plan(const std::vector<char>& bod
   for (size_t e = 0; e < m.spring_dampers.size(); ++e)
     if (m.spring_dampers[e].z_offset >= 0)
       for (int l = 0; l < 2; ++l) bearing_of_column[m.spring_dampers[e].z_offset + l] = static_cast<int>(e);
-  std::vector<std::vector<char>> sets;       // distinct touched-wheel sets
-  std::vector<std::vector<char>> perturbed;  // per set: bodies perturbed by one of its groups
-  std::vector<std::vector<char>> owners;     // per set: bodies owning a perturbed column (bristles too)
-  std::vector<std::vector<char>> bearings;   // per set: spring-dampers whose bearing columns it perturbs
+  // One per distinct set of touched wheels, shared by the groups that touch that set.
+  struct WheelSet {
+    std::vector<char> wheels;     // the touched wheels
+    std::vector<char> perturbed;  // bodies perturbed by one of its groups
+    std::vector<char> owners;     // bodies owning a perturbed column (bristles too)
+    std::vector<char> bearings;   // spring-dampers whose bearing columns it perturbs
+  };
+  std::vector<WheelSet> sets;
   plan.wheel_evaluations = n_sel;  // f0
   for (int g = 0; g < n_groups; ++g) {
     if (plan.columns[g].empty()) continue;
@@ -243,27 +247,26 @@ ColouredJacobian::Plan ColouredJacobian::build_plan(const std::vector<char>& bod
       plan.wheel_evaluations += n_sel;
       continue;
     }
-    const auto it = std::find(sets.begin(), sets.end(), set);
+    const auto it = std::find_if(sets.begin(), sets.end(), [&](const WheelSet& s) { return s.wheels == set; });
     if (it != sets.end()) {
       plan.group_reduced[g] = static_cast<int>(it - sets.begin());
     } else {
       plan.group_reduced[g] = static_cast<int>(sets.size());
-      sets.push_back(set);
-      perturbed.emplace_back(m.bodies.size(), 0);
-      owners.emplace_back(m.bodies.size(), 0);
-      bearings.emplace_back(m.spring_dampers.size(), 0);
+      sets.push_back({set, std::vector<char>(m.bodies.size(), 0), std::vector<char>(m.bodies.size(), 0),
+                      std::vector<char>(m.spring_dampers.size(), 0)});
       plan.wheel_evaluations += count;  // the reduced base evaluation
     }
+    WheelSet& ws = sets[plan.group_reduced[g]];
     for (int j : plan.columns[g]) {
-      if (body_of_column[j] >= 0) perturbed[plan.group_reduced[g]][body_of_column[j]] = 1;
-      if (column_body_[j] >= 0) owners[plan.group_reduced[g]][column_body_[j]] = 1;
-      if (bearing_of_column[j] >= 0) bearings[plan.group_reduced[g]][bearing_of_column[j]] = 1;
+      if (body_of_column[j] >= 0) ws.perturbed[body_of_column[j]] = 1;
+      if (column_body_[j] >= 0) ws.owners[column_body_[j]] = 1;
+      if (bearing_of_column[j] >= 0) ws.bearings[bearing_of_column[j]] = 1;
     }
     plan.wheel_evaluations += count;
   }
-  for (size_t r_i = 0; r_i < sets.size(); ++r_i) {
-    const auto& set = sets[r_i];
-    const auto& pb = perturbed[r_i];
+  for (const WheelSet& ws : sets) {
+    const auto& set = ws.wheels;
+    const auto& pb = ws.perturbed;
     auto touched = [&](std::initializer_list<int> bodies) {
       for (int b : bodies)
         if (pb[b]) return true;
@@ -274,7 +277,7 @@ ColouredJacobian::Plan ColouredJacobian::build_plan(const std::vector<char>& bod
     // kept element reads; the train's other cars are skipped.
     std::vector<char> body_kept(m.bodies.size(), 0);
     for (size_t b = 0; b < m.bodies.size(); ++b)
-      if (owners[r_i][b])
+      if (ws.owners[b])
         for (int nb : body_neighbours_[b]) body_kept[nb] = 1;
     Reduced r;
     model::ElementMask& k = r.mask;
@@ -291,7 +294,7 @@ ColouredJacobian::Plan ColouredJacobian::build_plan(const std::vector<char>& bod
     }
     for (size_t e = 0; e < m.spring_dampers.size(); ++e) {
       const auto& sd = m.spring_dampers[e];
-      const bool kept = touched({sd.a.body, sd.b.body, sd.frame_body}) || bearings[r_i][e] != 0;
+      const bool kept = touched({sd.a.body, sd.b.body, sd.frame_body}) || ws.bearings[e] != 0;
       keep_if(k.spring_dampers, e, kept, {sd.a.body, sd.b.body, sd.frame_body});
     }
     for (size_t e = 0; e < m.multilinear_springs.size(); ++e) {
