@@ -137,8 +137,9 @@ Checkpoint read_checkpoint(const std::string& path, const model::Model& m) {
       p.modes.wd_active.size() != m.windowed_dampers.size() || p.modes.cp_segment.size() != 2 * m.couplers.size() ||
       p.modes.sd_broken.size() != m.spring_dampers.size() || static_cast<int>(p.modes.root_mask_dir.size()) != m.n_roots ||
       p.modes.hy_state.size() != m.deck_sdofs.size())
-    throw bad("the checkpoint belongs to another model (" + std::to_string(p.y.size()) + " states, the case has " +
-              std::to_string(m.n_state()) + ")");
+    throw bad("the checkpoint belongs to another model (" + std::to_string(p.y.size()) + " states and " +
+              std::to_string(p.modes.root_mask_dir.size()) + " event roots; the case has " + std::to_string(m.n_state()) +
+              " and " + std::to_string(m.n_roots) + ", e.g. after a change of solver.locate_spring_breakpoints)");
   return c;
 }
 

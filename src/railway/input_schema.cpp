@@ -105,7 +105,7 @@ RailwaySchemas::RailwaySchemas() {
           .doc("lateral half-span of the anti-roll bar links [assumed]"),
   }};
   const auto& s = v.stoppers;
-  stoppers = {"stoppers", "Stoppers and bump stops, each a force-stroke table for positive strokes, mirrored for negative ones: `<name>_stroke_m` strictly increasing, its first point the free gap (> 0) where `<name>_force_N` is 0, forces non-decreasing; beyond the last point the last slope continues. A linear stopper is the two points [gap, gap + 1] -> [0, k]. Every breakpoint is an event; `<name>_damping_Ns_per_m` acts while engaged (docs/vehicle_model.md).", {
+  stoppers = {"stoppers", "Stoppers and bump stops, each a force-stroke table for positive strokes, mirrored for negative ones: `<name>_stroke_m` strictly increasing, its first point the free gap (> 0) where `<name>_force_N` is 0, forces non-decreasing; beyond the last point the last slope continues. A linear stopper is the two points [gap, gap + 1] -> [0, k]. Every breakpoint is an event (unless solver.locate_spring_breakpoints is false); `<name>_damping_Ns_per_m` acts while engaged (docs/vehicle_model.md).", {
       number_list("carbody_bogie_lateral_stroke_m", "m").min(0).def(list(s.carbody_bogie_lateral.stroke_m))
           .doc("carbody-bogie lateral stopper, one per bogie: strokes of the table [pub: CRH380A file, gap 20 mm, progressive]"),
       number_list("carbody_bogie_lateral_force_N", "N").min(0).def(list(s.carbody_bogie_lateral.force_N))

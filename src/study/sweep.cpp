@@ -193,7 +193,9 @@ void preflight(const Study& s) {
       const io::Case k = io::load_case(
           s.base_case, s.suite ? suite_run_overrides(s, c, a0) : run_overrides(s, c, s.frequencies_hz.front(), a0));
       std::vector<std::string> names;
-      for (const auto& e : k.model.multilinear_springs) names.push_back(e.name);
+      // (A spring's breakpoints are events only when located and when it has interior points.)
+      for (const auto& e : k.model.multilinear_springs)
+        if (k.model.locate_spring_breakpoints && e.stroke_m.size() > 2) names.push_back(e.name);
       for (const auto& e : k.model.windowed_dampers) names.push_back(e.name);
       for (const auto& e : k.model.couplers) names.insert(names.end(), {e.name + ".buffer_1", e.name + ".buffer_2"});
       for (const auto& e : k.model.derailment_monitors) names.push_back(e.name);
@@ -206,7 +208,8 @@ void preflight(const Study& s) {
         i.where.file = s.file;
         i.key = "criteria";
         i.message = "event:" + e + ": excitation case '" + c.name + "' has no element '" + e +
-                    "' with events (elements with events: " + (list.empty() ? "none" : list) + ")";
+                    "' with events (elements with events: " + (list.empty() ? "none" : list) +
+                    "; a multilinear spring has events only with solver.locate_spring_breakpoints: true)";
         issues.push_back(std::move(i));
       }
     } catch (const InputError& e) {

@@ -157,7 +157,9 @@ TEST(Events, WindowedDamperForceIsExactlyZeroOutsideTheWindow) {
 // A free mass at v0 along +Y into a stopper (free gap g, then stiffness k, no damping): contact
 // from t1 = g / v0 for half a period pi / w (w = sqrt(k / m)), then back at -v0. Oracle: the
 // closed form, with the breakpoint located as an event and with the adaptive step passing it
-// (Model::locate_spring_breakpoints = false: no root, the segment follows the stroke).
+// (Model::locate_spring_breakpoints = false: no root, the segment follows the stroke). A window
+// damper of zero damping on the same stroke (its roots come after the spring's) keeps its three
+// events (out at +5 mm, back in, out at -5 mm) at the analytic times either way.
 TEST(Events, StopperImpactFollowsTheClosedFormLocatedOrStepped) {
   constexpr double kM = 100, kK = 1e6, kV0 = 0.5, kG = 0.01;
   const double w = std::sqrt(kK / kM), t1 = kG / kV0, t2 = t1 + kPi / w;
@@ -183,8 +185,14 @@ TEST(Events, StopperImpactFollowsTheClosedFormLocatedOrStepped) {
       st.stroke_m = {-1.0, kG, kG + 0.1};
       st.force_N = {0.0, 0.0, kK * 0.1};
       m.multilinear_springs.push_back(st);
+      model::WindowedDamper wd;
+      wd.name = "window";
+      wd.stroke = st.stroke;
+      wd.window_lo_m = -0.005;
+      wd.window_hi_m = 0.005;
+      m.windowed_dampers.push_back(wd);
       model::compile(m);
-      EXPECT_EQ(m.n_roots, located ? 1 : 0);
+      EXPECT_EQ(m.n_roots, located ? 3 : 2);
       test::RecordingObserver rec(m);
       solve::SolverOptions opt;
       opt.scheme = scheme;
@@ -202,7 +210,13 @@ TEST(Events, StopperImpactFollowsTheClosedFormLocatedOrStepped) {
       for (const auto& smp : rec.samples) worst = std::max(worst, std::abs(smp.y[qy] - y_exact(smp.t)));
       EXPECT_LT(worst, 1e-7) << what;
       EXPECT_NEAR(rec.samples.back().y[vy], -kV0, 1e-6) << what;  // no energy gained or lost
-      EXPECT_EQ(rec.events.size(), located ? 2u : 0u) << what;
+      std::vector<double> stopper, window;
+      for (const auto& e : rec.events) (e.element == "stopper" ? stopper : window).push_back(e.t_s);
+      EXPECT_EQ(stopper.size(), located ? 2u : 0u) << what;
+      ASSERT_EQ(window.size(), 3u) << what;
+      EXPECT_NEAR(window[0], 0.005 / kV0, 1e-6) << what;
+      EXPECT_NEAR(window[1], t2 + (kG - 0.005) / kV0, 1e-6) << what;
+      EXPECT_NEAR(window[2], t2 + (kG + 0.005) / kV0, 1e-6) << what;
       std::printf("  %s: largest position error %.2e m, %ld steps\n", what.c_str(), worst, res.stats.steps);
     }
   }

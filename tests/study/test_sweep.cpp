@@ -277,6 +277,17 @@ TEST(Sweep, PreflightNamesUnknownEventElements) {
   }
   const Study bad = load_study(kStudy, {"excitation_cases={typo: [\"solver.rtoll=1e-7\"]}"});
   EXPECT_THROW(preflight(bad), InputError);
+  // With the breakpoints passed the stopper has no events: a study counting them would call every
+  // run safe, so the preflight refuses it.
+  const Study passed = load_study(kStudy, {"excitation_cases={base: [\"solver.locate_spring_breakpoints=false\"]}"});
+  try {
+    preflight(passed);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("no element 'stopper'"), std::string::npos) << m;
+    EXPECT_NE(m.find("locate_spring_breakpoints"), std::string::npos) << m;
+  }
 }
 
 TEST(Sweep, ShardsPartitionTheTasks) {

@@ -310,7 +310,8 @@ struct Model {
   int nq = 0, nv = 0, nz = 0;       // sizes of the q, v, z blocks
   int n_state() const { return nq + nv + nz; }
   int n_roots = 0;                  // root functions (breakpoints and window edges)
-  std::vector<int> ml_root_offset;  // first root of each multilinear spring
+  std::vector<int> ml_root_offset;  // first root of each multilinear spring (none of its own
+                                    // unless locate_spring_breakpoints)
   std::vector<int> wd_root_offset;  // first root of each windowed damper
   std::vector<int> cp_root_offset;  // first root of each coupler (buffer 1, then buffer 2)
   std::vector<int> sd_root_offset;  // first root of each breakable spring-damper (-1: unbreakable):
@@ -343,6 +344,7 @@ struct PartOverlapError : std::invalid_argument {
 /// Discrete modes of the event-driven elements, flipped only at events.
 struct Modes {
   std::vector<int> ml_segment;       // active segment of each multilinear spring, 0..n_points-2
+                                     // (unused unless Model::locate_spring_breakpoints)
   std::vector<char> wd_active;       // windowed damper inside its window
   std::vector<int> cp_segment;       // active segment of each coupler buffer, 2 per coupler
   std::vector<char> sd_broken;       // spring-damper: 0 intact, 1 broken (a bearing on its pad),

@@ -59,7 +59,8 @@ struct SolverOptions {
 struct SolverStats {
   long steps = 0;
   long failed_steps = 0;        // error-test and nonlinear-solver failures
-  long convergence_failures = 0;  // of those, steps whose Newton iteration failed (imex, dirk)
+  long convergence_failures = 0;  // of those, nonlinear-solve failures (imex, dirk): Newton not
+                                  // converged, or a recoverable non-finite RHS or Jacobian
   long rhs_explicit = 0;        // fe evaluations (explicit part)
   long rhs_implicit = 0;        // fi evaluations (implicit part), incl. those for Jacobians
   long jacobian_evals = 0;
