@@ -256,17 +256,17 @@ ColouredJacobian::Plan ColouredJacobian::build_plan(const std::vector<char>& bod
                       std::vector<char>(m.spring_dampers.size(), 0)});
       plan.wheel_evaluations += count;  // the reduced base evaluation
     }
-    WheelSet& ws = sets[plan.group_reduced[g]];
+    WheelSet& wheel_set = sets[plan.group_reduced[g]];
     for (int j : plan.columns[g]) {
-      if (body_of_column[j] >= 0) ws.perturbed[body_of_column[j]] = 1;
-      if (column_body_[j] >= 0) ws.owners[column_body_[j]] = 1;
-      if (bearing_of_column[j] >= 0) ws.bearings[bearing_of_column[j]] = 1;
+      if (body_of_column[j] >= 0) wheel_set.perturbed[body_of_column[j]] = 1;
+      if (column_body_[j] >= 0) wheel_set.owners[column_body_[j]] = 1;
+      if (bearing_of_column[j] >= 0) wheel_set.bearings[bearing_of_column[j]] = 1;
     }
     plan.wheel_evaluations += count;
   }
-  for (const WheelSet& ws : sets) {
-    const auto& set = ws.wheels;
-    const auto& pb = ws.perturbed;
+  for (const WheelSet& wheel_set : sets) {
+    const auto& set = wheel_set.wheels;
+    const auto& pb = wheel_set.perturbed;
     auto touched = [&](std::initializer_list<int> bodies) {
       for (int b : bodies)
         if (pb[b]) return true;
@@ -277,7 +277,7 @@ ColouredJacobian::Plan ColouredJacobian::build_plan(const std::vector<char>& bod
     // kept element reads; the train's other cars are skipped.
     std::vector<char> body_kept(m.bodies.size(), 0);
     for (size_t b = 0; b < m.bodies.size(); ++b)
-      if (ws.owners[b])
+      if (wheel_set.owners[b])
         for (int nb : body_neighbours_[b]) body_kept[nb] = 1;
     Reduced r;
     model::ElementMask& k = r.mask;
@@ -294,7 +294,7 @@ ColouredJacobian::Plan ColouredJacobian::build_plan(const std::vector<char>& bod
     }
     for (size_t e = 0; e < m.spring_dampers.size(); ++e) {
       const auto& sd = m.spring_dampers[e];
-      const bool kept = touched({sd.a.body, sd.b.body, sd.frame_body}) || ws.bearings[e] != 0;
+      const bool kept = touched({sd.a.body, sd.b.body, sd.frame_body}) || wheel_set.bearings[e] != 0;
       keep_if(k.spring_dampers, e, kept, {sd.a.body, sd.b.body, sd.frame_body});
     }
     for (size_t e = 0; e < m.multilinear_springs.size(); ++e) {

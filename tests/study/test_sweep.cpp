@@ -265,29 +265,29 @@ TEST(Sweep, FailedRunsAreRecordedAndTheSweepGoesOn) {
   EXPECT_NE(read(dir + "/limits.csv").find("\nfailing,2,,,,3,true\n"), std::string::npos) << read(dir + "/limits.csv");
 }
 
-TEST(Sweep, PreflightNamesUnknownEventElements) {
-  const Study s = load_study(kStudy, {"criteria=[event:buffer]"});
+// The message of the InputError that preflight(s) must throw ("" and a failure if it does not).
+std::string preflight_error(const Study& s) {
   try {
     preflight(s);
-    FAIL() << "expected InputError";
   } catch (const InputError& e) {
-    const std::string m = e.what();
-    EXPECT_NE(m.find("no element 'buffer'"), std::string::npos) << m;
-    EXPECT_NE(m.find("stopper, yaw_damper"), std::string::npos) << m;
+    return e.what();
   }
+  ADD_FAILURE() << "expected InputError";
+  return "";
+}
+
+TEST(Sweep, PreflightNamesUnknownEventElements) {
+  const std::string m = preflight_error(load_study(kStudy, {"criteria=[event:buffer]"}));
+  EXPECT_NE(m.find("no element 'buffer'"), std::string::npos) << m;
+  EXPECT_NE(m.find("stopper, yaw_damper"), std::string::npos) << m;
   const Study bad = load_study(kStudy, {"excitation_cases={typo: [\"solver.rtoll=1e-7\"]}"});
   EXPECT_THROW(preflight(bad), InputError);
   // With the breakpoints passed the stopper has no events: a study counting them would call every
   // run safe, so the preflight refuses it.
-  const Study passed = load_study(kStudy, {"excitation_cases={base: [\"solver.locate_spring_breakpoints=false\"]}"});
-  try {
-    preflight(passed);
-    FAIL() << "expected InputError";
-  } catch (const InputError& e) {
-    const std::string m = e.what();
-    EXPECT_NE(m.find("no element 'stopper'"), std::string::npos) << m;
-    EXPECT_NE(m.find("locate_spring_breakpoints"), std::string::npos) << m;
-  }
+  const std::string passed =
+      preflight_error(load_study(kStudy, {"excitation_cases={base: [\"solver.locate_spring_breakpoints=false\"]}"}));
+  EXPECT_NE(passed.find("no element 'stopper'"), std::string::npos) << passed;
+  EXPECT_NE(passed.find("locate_spring_breakpoints"), std::string::npos) << passed;
 }
 
 TEST(Sweep, ShardsPartitionTheTasks) {
